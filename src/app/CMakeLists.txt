@@ -1,0 +1,13 @@
+# app: the sub-commands (run, check, show-config, ...) as a library, and the thin `ibdem` program.
+file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(NOT sources)
+  return()
+endif()
+list(FILTER sources EXCLUDE REGEX ".*/main\\.cpp$")
+if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+  return()
+endif()
+add_library(ibdem_app ${sources})
+target_link_libraries(ibdem_app PUBLIC ibdem_io)
+add_executable(ibdem main.cpp)
+target_link_libraries(ibdem PRIVATE ibdem_app)
