@@ -1,10 +1,7 @@
 # app: the sub-commands (run, check, show-config, ...) as a library, and the thin `ibdem` program.
 file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(NOT sources)
-  return()
-endif()
 list(FILTER sources EXCLUDE REGEX ".*/main\\.cpp$")
-if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+if(NOT sources OR NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
   return()
 endif()
 add_library(ibdem_app ${sources})

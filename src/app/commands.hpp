@@ -1,0 +1,26 @@
+#pragma once
+// The sub-commands of the `ibdem` program, callable from tests as plain functions.
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace ibdem::app {
+
+struct RunOptions {
+  std::string case_path;
+  std::string out_dir;                 // empty: runs/<case file stem>
+  std::vector<std::string> overrides;  // key=value
+  std::string restart_dir;             // empty: a fresh run
+  int threads = 0;                     // 0: OpenMP's default
+};
+
+/// `ibdem run`: returns the process exit code.
+int run_command(const RunOptions& options);
+/// `ibdem check`: validate and print derived numbers.
+int check_file_command(const std::string& case_path, const std::vector<std::string>& overrides,
+                       std::ostream& out);
+/// `ibdem show-config`: the resolved case as TOML, or (doc) the case-file reference.
+int show_config_command(const std::string& case_path, const std::vector<std::string>& overrides,
+                        bool doc, std::ostream& out);
+
+}  // namespace ibdem::app

@@ -1,0 +1,300 @@
+#include "app/simulation.hpp"
+
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <unistd.h>
+
+#include "core/error.hpp"
+#include "io/checkpoint/archive.hpp"
+#include "io/column.hpp"
+#include "io/checkpoint/checkpoint_store.hpp"
+#include "io/dump/lammps_dump_writer.hpp"
+#include "io/vtk/vtk_poly_data_writer.hpp"
+
+namespace ibdem::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::atomic<bool> g_stop_requested{false};
+
+std::uint64_t steps_in(double interval, double dt, const char* key) {
+  const double n = std::round(interval / dt);
+  if (n < 1.0 || std::abs(n * dt - interval) > 1e-9 * std::max(interval, dt))
+    throw InputError(key, std::to_string(interval),
+                     "must be a whole number of fluid steps (time.fluid_step = " +
+                         std::to_string(dt) + " s)");
+  return static_cast<std::uint64_t>(n);
+}
+
+// Series columns (docs/outputs.md).
+const std::vector<std::string> kSeriesHeader = {
+    "time",           "grains",          "requested",          "inserted",
+    "exited_outlet",  "exited_inlet",    "contacts_grain_grain", "contacts_grain_wall",
+    "grains_horizontal", "mean_speed_horizontal", "grains_vertical", "mean_speed_vertical",
+    "pressure_drop",  "kinetic_energy"};
+const std::vector<std::string> kExitsHeader = {"time", "id", "x",  "y",   "z",  "vx",
+                                               "vy",   "vz", "end", "insertion_time", "quadrant"};
+
+
+}  // namespace
+
+void Simulation::request_stop() { g_stop_requested.store(true); }
+
+Simulation::Simulation(const io::Case& c, fs::path out, Log& log)
+    : case_(c), case_text_(io::to_toml(c)), out_(std::move(out)), log_(log) {
+  const double dt = c.time.fluid_step;
+  steps_total_ = static_cast<std::uint64_t>(std::llround(c.time.end / dt));
+  steps_per_output_ = steps_in(c.output.every, dt, "output.every");
+  steps_per_checkpoint_ = steps_in(c.output.checkpoint_every, dt, "output.checkpoint_every");
+  geometry::PipePath pipe(c.pipe);
+  dem_ = std::make_unique<dem::DemSystem>(c.particles, c.wall, c.contact, c.dem, pipe);
+  if (c.insertion.rate > 0.0)
+    inserter_ = std::make_unique<dem::Inserter>(c.insertion, c.inlet.velocity_at(0.0));
+  fs::create_directories(out_);
+  fs::create_directories(out_ / "vtk");
+  fs::create_directories(out_ / "dump");
+}
+
+Simulation::~Simulation() = default;
+
+double Simulation::time() const { return fluid_step_ * case_.time.fluid_step; }
+
+void Simulation::open_outputs(bool restarting, double t) {
+  if (restarting) {
+    series_.emplace(io::CsvSeries::reopen(out_ / "series.csv", kSeriesHeader, t));
+    exits_csv_.emplace(io::CsvSeries::reopen(out_ / "exits.csv", kExitsHeader, t));
+    particles_pvd_.emplace(io::PvdSeries::reload(out_ / "particles.pvd", t));
+    contacts_pvd_.emplace(io::PvdSeries::reload(out_ / "contacts.pvd", t));
+  } else {
+    series_.emplace(out_ / "series.csv", kSeriesHeader);
+    exits_csv_.emplace(out_ / "exits.csv", kExitsHeader);
+    particles_pvd_.emplace(out_ / "particles.pvd");
+    contacts_pvd_.emplace(out_ / "contacts.pvd");
+  }
+}
+
+// --- checkpoint: every piece of state the next steps depend on ---------------------------------
+
+namespace {
+
+template <class F>
+void for_each_particle_array(dem::Particles& p, F&& f) {
+  f("p.id", p.id);
+  f("p.radius", p.radius);
+  f("p.mass", p.mass);
+  f("p.inv_mass", p.inv_mass);
+  f("p.inv_inertia", p.inv_inertia);
+  f("p.x", p.x);
+  f("p.v", p.v);
+  f("p.omega", p.omega);
+  f("p.force", p.force);
+  f("p.torque", p.torque);
+  f("p.external_force", p.external_force);
+  f("p.external_torque", p.external_torque);
+  f("p.insertion_time", p.insertion_time);
+  f("p.quadrant", p.quadrant);
+  f("p.x_ref", p.x_ref);
+  f("p.wall_hint", p.wall_hint);
+  f("p.wall_xi", p.wall_xi);
+}
+
+}  // namespace
+
+void Simulation::write_checkpoint() {
+  io::CheckpointStore store(out_);
+  const fs::path file = store.prepare(time());
+  {
+    io::ArchiveWriter ar(file, case_text_);
+    dem::DemState s = dem_->state();
+    ar.write_value("sim.fluid_step", fluid_step_);
+    ar.write_value("sim.exited_outlet", exited_outlet_);
+    ar.write_value("sim.exited_inlet", exited_inlet_);
+    ar.write_value("dem.time", s.time);
+    ar.write_value("dem.step_count", s.step_count);
+    ar.write_value("dem.next_id", s.next_id);
+    ar.write_value("dem.neighbours_valid", static_cast<std::uint8_t>(s.neighbours_valid));
+    ar.write_value("dem.wall_slots", static_cast<std::int32_t>(s.particles.wall_slots));
+    for_each_particle_array(s.particles, [&](const char* name, auto& v) { ar.write(name, v); });
+    ar.write("dem.pairs", s.pairs);
+    if (inserter_) ar.write_value("insertion.state", inserter_->state());
+    ar.commit();
+  }
+  store.commit(file, 3);
+}
+
+void Simulation::restore(const fs::path& state_file) {
+  io::ArchiveReader ar(state_file);
+  const io::Case stored = io::read_case(ar.case_text());
+  io::Case a = stored, b = case_;
+  a.time.end = b.time.end;  // the only key a restart may change
+  if (!io::same_case(a, b))
+    throw InputError("--restart", state_file.string(),
+                     "the checkpoint was written by a different case (only time.end may change); "
+                     "compare " + (out_ / "case.toml").string() + " with the case given");
+  fluid_step_ = ar.read_value<std::uint64_t>("sim.fluid_step");
+  exited_outlet_ = ar.read_value<std::uint64_t>("sim.exited_outlet");
+  exited_inlet_ = ar.read_value<std::uint64_t>("sim.exited_inlet");
+  dem::DemState s;
+  s.time = ar.read_value<double>("dem.time");
+  s.step_count = ar.read_value<std::uint64_t>("dem.step_count");
+  s.next_id = ar.read_value<std::uint64_t>("dem.next_id");
+  s.neighbours_valid = ar.read_value<std::uint8_t>("dem.neighbours_valid") != 0;
+  s.particles.wall_slots = ar.read_value<std::int32_t>("dem.wall_slots");
+  for_each_particle_array(s.particles, [&](const char* name, auto& v) {
+    using T = typename std::decay_t<decltype(v)>::value_type;
+    v = ar.read<T>(name);
+  });
+  s.pairs = ar.read<dem::PairHistory>("dem.pairs");
+  dem_->set_state(s);
+  if (inserter_) inserter_->set_state(ar.read_value<dem::InserterState>("insertion.state"));
+  restored_ = true;
+}
+
+// --- outputs -----------------------------------------------------------------------------------
+
+void Simulation::record_exits() {
+  for (const auto& e : exits_) {
+    if (e.end == dem::PipeEnd::outlet) ++exited_outlet_; else ++exited_inlet_;
+    exits_csv_->append({e.time, e.id, e.x.x, e.x.y, e.x.z, e.v.x, e.v.y, e.v.z,
+                        std::int64_t{e.end == dem::PipeEnd::outlet ? 1 : -1}, e.insertion_time,
+                        std::int64_t{e.quadrant}});
+  }
+  exits_.clear();
+}
+
+void Simulation::write_output() {
+  const dem::Particles& p = dem_->particles();
+  const double t = time();
+  const std::size_t n = p.size();
+
+  // Analysis regions (DESIGN §2): grains whose centre lies in the x-range (horizontal) or the
+  // z-range (vertical); for the paper's elbow these ranges lie wholly in one leg each.
+  const auto& ar = case_.analysis;
+  std::uint64_t n_h = 0, n_v = 0;
+  double s_h = 0, s_v = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double speed = norm(p.v[i]);
+    if (p.x[i].x >= ar.horizontal[0] && p.x[i].x <= ar.horizontal[1]) { ++n_h; s_h += speed; }
+    if (p.x[i].z >= ar.vertical[0] && p.x[i].z <= ar.vertical[1]) { ++n_v; s_v += speed; }
+  }
+  const double nan = std::nan("");
+  const auto counts = dem_->contact_counts();
+  std::uint64_t requested = inserter_ ? inserter_->requested() : 0;
+  std::uint64_t achieved = inserter_ ? inserter_->achieved() : 0;
+  series_->append({t, std::uint64_t{n}, requested, achieved, exited_outlet_, exited_inlet_,
+                   std::uint64_t{counts.grain_grain}, std::uint64_t{counts.grain_wall}, n_h,
+                   n_h ? s_h / n_h : nan, n_v, n_v ? s_v / n_v : nan, nan,
+                   dem_->kinetic_energy()});
+
+  const auto step = static_cast<std::int64_t>(fluid_step_);
+  char name[64];
+  std::vector<std::int64_t> quadrant(p.quadrant.begin(), p.quadrant.end());
+  if (case_.output.vtk) {
+    io::VtkPolyData pd;
+    pd.points = p.x;
+    pd.time = t;
+    pd.point_data = {io::Column("id", std::span<const std::uint64_t>(p.id)),
+                     io::Column("radius", std::span<const double>(p.radius)),
+                     io::Column("velocity", std::span<const Vec3>(p.v)),
+                     io::Column("angular_velocity", std::span<const Vec3>(p.omega)),
+                     io::Column("force", std::span<const Vec3>(p.force)),
+                     io::Column("insertion_time", std::span<const double>(p.insertion_time)),
+                     io::Column("inlet_quadrant", std::span<const std::int64_t>(quadrant))};
+    std::snprintf(name, sizeof name, "vtk/particles_%09lld.vtp", static_cast<long long>(step));
+    io::write_vtp(out_ / name, pd);
+    particles_pvd_->add(t, name);
+
+    // Force network: one line per contact, from the grain centre to the other grain's centre
+    // (or to the wall contact point), with the normal force (paper Fig. 10b).
+    dem_->contacts(contacts_);
+    std::vector<Vec3> pts;
+    std::vector<std::int64_t> lines, kind;
+    std::vector<double> fn_mag;
+    std::vector<Vec3> fn, ft;
+    pts.reserve(2 * contacts_.size());
+    for (const auto& ci : contacts_) {
+      lines.push_back(static_cast<std::int64_t>(pts.size()));
+      pts.push_back(p.x[ci.i]);
+      lines.push_back(static_cast<std::int64_t>(pts.size()));
+      pts.push_back(ci.kind == dem::ContactKind::grain_grain ? p.x[ci.j] : ci.point);
+      kind.push_back(ci.kind == dem::ContactKind::grain_grain ? 0 : 1);
+      fn_mag.push_back(dot(ci.normal_force, ci.normal));
+      fn.push_back(ci.normal_force);
+      ft.push_back(ci.tangential_force);
+    }
+    io::VtkPolyData cd;
+    cd.points = pts;
+    cd.vertex_cells = false;
+    cd.line_points = lines;
+    cd.time = t;
+    cd.cell_data = {io::Column("normal_force", std::span<const double>(fn_mag)),
+                    io::Column("normal_force_vector", std::span<const Vec3>(fn)),
+                    io::Column("tangential_force", std::span<const Vec3>(ft)),
+                    io::Column("wall", std::span<const std::int64_t>(kind))};
+    std::snprintf(name, sizeof name, "vtk/contacts_%09lld.vtp", static_cast<long long>(step));
+    io::write_vtp(out_ / name, cd);
+    contacts_pvd_->add(t, name);
+  }
+  if (case_.output.dump) {
+    io::LammpsDumpFrame f;
+    f.step = step;
+    const auto box = geometry::PipePath(case_.pipe).bounding_box();
+    f.box_lo = box.lo;
+    f.box_hi = box.hi;
+    std::vector<std::int64_t> ids(p.id.begin(), p.id.end());
+    f.id = io::Column("id", std::span<const std::int64_t>(ids));
+    f.position = p.x;
+    f.velocity = p.v;
+    f.radius = p.radius;
+    f.extra = {io::Column("omega", std::span<const Vec3>(p.omega)),
+               io::Column("f", std::span<const Vec3>(p.force)),
+               io::Column("insertion_time", std::span<const double>(p.insertion_time)),
+               io::Column("quadrant", std::span<const std::int64_t>(quadrant))};
+    io::write_lammps_dump(io::lammps_dump_path(out_ / "dump", "particles", step), f);
+  }
+}
+
+// --- the time loop -----------------------------------------------------------------------------
+
+bool Simulation::run() {
+  const double dt_f = case_.time.fluid_step;
+  const int sub = case_.time.dem_substeps;
+  const double dt = dt_f / sub;
+  open_outputs(restored_, time());
+  if (!restored_) {
+    write_output();
+    write_checkpoint();
+  }
+  Progress progress(log_, time(), case_.time.end, case_.output.progress_every, isatty(1) != 0);
+  const std::uint64_t first = fluid_step_;
+  while (fluid_step_ < steps_total_) {
+    // 1. fluid and coupling: none yet (coupling.mode = "none").
+    // 2. DEM sub-steps with insertion and removal.
+    for (int k = 0; k < sub; ++k) {
+      if (inserter_) inserter_->insert_due(*dem_);
+      dem_->step(dt);
+      dem_->remove_exited(exits_);
+    }
+    ++fluid_step_;
+    dem_->set_time(time());  // whole fluid steps: no drift between DEM and fluid clocks
+    if (!exits_.empty()) record_exits();
+    // 3. outputs and checkpoints.
+    if (fluid_step_ % steps_per_output_ == 0 || fluid_step_ == steps_total_) write_output();
+    const bool stop = g_stop_requested.load();
+    if (fluid_step_ % steps_per_checkpoint_ == 0 || fluid_step_ == steps_total_ || stop)
+      write_checkpoint();
+    progress.update(time(), static_cast<long>(fluid_step_ - first));
+    if (stop) {
+      log_.info("stopped on request at t = " + io::format_number(time()) +
+                " s; continue with --restart " + out_.string());
+      return false;
+    }
+  }
+  progress.finish(time(), static_cast<long>(fluid_step_ - first));
+  return true;
+}
+
+}  // namespace ibdem::app
