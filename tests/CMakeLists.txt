@@ -30,3 +30,10 @@ foreach(layer_dir ${layers})
     gtest_discover_tests(${exe} PROPERTIES LABELS ${layer} DISCOVERY_TIMEOUT 60)
   endforeach()
 endforeach()
+
+# Shell-driven regression tests of the whole program.
+if(TARGET ibdem)
+  add_test(NAME Restart.KilledRunRestartsBitIdentical
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/restart/kill_and_restart.sh $<TARGET_FILE:ibdem>)
+  set_tests_properties(Restart.KilledRunRestartsBitIdentical PROPERTIES LABELS regression TIMEOUT 300)
+endif()
