@@ -22,6 +22,10 @@ find_package(GTest REQUIRED)
 
 add_library(ibdem_warnings INTERFACE)
 target_compile_options(ibdem_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-unknown-pragmas)
+# g++ 12 reports false -Wrestrict positives inside std::string concatenation (GCC bug 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(ibdem_warnings INTERFACE -Wno-restrict)
+endif()
 if(IBDEM_NATIVE)
   target_compile_options(ibdem_warnings INTERFACE -march=native)
 endif()
