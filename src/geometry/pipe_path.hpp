@@ -70,16 +70,25 @@ class PipePath {
 
   /// Centreline point and tangent at arc length s (clamped extrapolation beyond the ends).
   CenterlinePoint centerline(double s) const;
-  /// Nearest centreline point, signed distance, wall normal and wall point for x.
+  /// Nearest centreline point, signed distance, wall normal and wall point for x (checks every
+  /// segment and the straight extensions beyond both ends).
   WallQuery query(const Vec3& x) const;
+  /// The same result as query(x), faster when x is near segment `hint_segment` (pass the
+  /// `center.segment` of the previous query of the same grain or cell; any int is accepted). It
+  /// tries the hint segment alone, then with its two neighbours, and accepts a nearest point that
+  /// is not clamped at the ends of what it tried when x is inside the pipe (|x - c| < R: such a
+  /// point is then the global nearest, for a path, end extensions included, that does not come
+  /// within D of itself); otherwise it checks the remaining segments (each at most once).
+  WallQuery query(const Vec3& x, int hint_segment) const;
   double signed_distance(const Vec3& x) const { return query(x).signed_distance; }
 
   /// Inlet plane (normal pointing into the pipe, along the flow) and outlet plane (normal along
   /// the flow, pointing out of the pipe).
   Plane inlet() const;
   Plane outlet() const;
-  /// Tight bounding box of the pipe's interior (wall surface included).
-  Aabb bounding_box() const;
+  /// Tight bounding box of the pipe's interior (wall surface included), between the inlet and
+  /// outlet planes; computed once on construction (exact to ~1e-15 m).
+  Aabb bounding_box() const { return box_; }
 
   /// Local frame at the inlet: tangent t, and two unit vectors e1, e2 spanning the cross-section,
   /// with e2 the component of +z (or of the first bend's `toward` if the inlet is vertical)
@@ -94,12 +103,33 @@ class PipePath {
     // the bend-plane normal b = t0 x n0, and the angle (radians)
     Vec3 center, n0, b;
     double radius = 0.0, angle = 0.0;
+    Vec3 end, t1;  // end point and end tangent
   };
   const std::vector<Segment>& segments() const { return segments_; }
 
  private:
+  // One piece of the extended centreline: a segment, or a straight ray beyond an end that is a
+  // bend (a straight end segment is itself extended). Precomputed for query().
+  struct Piece {
+    bool is_bend = false;
+    int segment = 0;                // index into segments_ (-1 / n for the rays)
+    double s0 = 0.0;                // arc length at `start` (straight) or at angle 0 (bend)
+    Vec3 start, t, perp;            // straight: start point, unit direction, a unit normal to t
+    double tmin = 0.0, tmax = 0.0;  // straight: allowed range of (x - start).t (may be infinite)
+    // bend: centre, in-plane axes ea = -n0 (angle 0) and eb = t0, radius, angle and its cos/sin
+    Vec3 center, ea, eb;
+    double radius = 0.0, angle = 0.0, cos_angle = 1.0, sin_angle = 0.0;
+  };
+  struct Candidate;
+  void eval_piece(const Piece& p, const Vec3& x, Candidate& c) const;
+  WallQuery finish(const Vec3& x, const Candidate& c) const;
+  Aabb compute_bounding_box() const;
+
   double diameter_ = 0.0, length_ = 0.0;
   std::vector<Segment> segments_;
+  std::vector<Piece> pieces_;
+  int piece_offset_ = 0;  // piece index of segment 0 (1 when a ray precedes a leading bend)
+  Aabb box_;
 };
 
 }  // namespace ibdem::geometry

@@ -1,6 +1,6 @@
 #pragma once
-// HertzMindlin: the LIGGGHTS `model hertz tangential history` contact law (DESIGN §1; LIGGGHTS
-// src/normal_model_hertz.h and src/tangential_model_history.h), grain-grain and grain-wall.
+// HertzMindlin: the LIGGGHTS 3.8 `model hertz tangential history` contact law (DESIGN §1),
+// grain-grain and grain-wall, as a pure kernel; docs/theory/contact.md has the derivation.
 //
 //   1/E* = (1-nu1^2)/E1 + (1-nu2^2)/E2,  1/G* = 2(2-nu1)(1+nu1)/E1 + 2(2-nu2)(1+nu2)/E2
 //   beta = ln e / sqrt(ln^2 e + pi^2)  (negative)
@@ -9,11 +9,29 @@
 //   kt = St,                  gt = -2 sqrt(5/6) beta sqrt(St m*)
 //   Fn = kn dn - gn vn                       (vn < 0 while approaching)
 //   xi += vt dt, then xi projected onto the tangent plane;  Ft = -kt xi - gt vt
-//   Coulomb: LIGGGHTS tests the spring force |kt xi| against mu|Fn| (|Fn| even when Fn < 0),
-//   and when sliding sets Ft = mu|Fn| along -xi, xi = -Ft/kt, without damping. The strict
-//   variant tests the total |Ft| against mu max(Fn, 0) instead.
+// [LIGGGHTS-PUBLIC src/normal_model_hertz.h, src/tangential_model_history.h,
+//  src/surface_model_default.h, src/global_properties.cpp; facts checked against that source,
+//  nothing copied]. The choices, each as LIGGGHTS makes them:
+//  - Signs: n points from j to i; v_rel = (velocity of i's contact point) - (j's), so vn < 0
+//    while approaching and Fn's damping part -gn vn > 0 then. Forces returned act on i; j gets
+//    the opposite force (surface_model_default.h: vr = v_i - v_j, en = (x_i - x_j)/r).
+//  - Contact point: at the contact radius r - dn/2 from each centre, for the rotational part of
+//    v_rel and for the torque lever (surface_model_default.h: cri = radi - 0.5 deltan, also
+//    for walls). contact_radius(), contact_velocity() and contact_torque() below do this.
+//  - Order per step: xi += vt dt (vt includes the rotation), then xi -= (xi.n) n: the history is
+//    projected onto the current tangent plane WITHOUT restoring its magnitude; then the cap.
+//  - kt multiplies the total xi with the current overlap (not an incremental Mindlin law).
+//  - Fn used by the cap is the total normal force, contact + damping, after the optional
+//    `limitForce` clip (LIGGGHTS sets sidata.Fn = Fn_contact + Fn_damping, clipped if asked).
+//  - Coulomb (TangentialCap::liggghts): the spring force alone, kt|xi|, is tested against
+//    mu|Fn| (|Fn| even while Fn < 0 in the attractive tail); if it exceeds, Ft = mu|Fn| along
+//    -xi and xi = -Ft/kt, with no damping term; otherwise Ft = -kt xi - gt vt (the damping is
+//    added after the test, so |Ft| may exceed mu|Fn| while sticking).
+//  - TangentialCap::strict (ours): the total Ft = -kt xi - gt vt is tested against
+//    mu max(Fn, 0) and scaled back onto that circle, xi = -Ft/kt; so |Ft| <= mu max(Fn, 0) always.
 // The kernel is a pure function of its arguments plus the pair's history xi (in/out), so it is
-// testable alone and runs unchanged inside any neighbour loop.
+// testable alone and runs unchanged inside any neighbour loop. xi must be reset to zero when the
+// pair separates (LIGGGHTS surfacesClose).
 #include <algorithm>
 #include <cmath>
 
@@ -53,8 +71,9 @@ inline PairCoefficients combine(const Material& a, const Material& b,
                                 TangentialCap cap = TangentialCap::liggghts,
                                 bool limit_force = false) {
   auto inv_e = [](const Material& m) {
-    return std::isinf(m.youngs_modulus) ? 0.0
-                                        : (1.0 - m.poisson_ratio * m.poisson_ratio) / m.youngs_modulus;
+    return std::isinf(m.youngs_modulus)
+               ? 0.0
+               : (1.0 - m.poisson_ratio * m.poisson_ratio) / m.youngs_modulus;
   };
   auto inv_g = [](const Material& m) {
     return std::isinf(m.youngs_modulus)
@@ -75,16 +94,31 @@ inline PairCoefficients combine(const Material& a, const Material& b,
 
 /// Forces of one contact on body i (the body the normal points to).
 struct ContactForce {
-  Vec3 force;         // total force on i: fn * n + ft, N
-  Vec3 ft;            // tangential part on i, N (torque on i: (-r_i n) x ft)
-  double fn = 0.0;    // signed normal force, N (> 0 repulsive)
+  Vec3 force;       // total force on i: fn * n + ft, N
+  Vec3 ft;          // tangential part on i, N (torque: contact_torque(contact_radius, n, ft))
+  double fn = 0.0;  // signed normal force, N (> 0 repulsive)
   bool sliding = false;
 };
+
+/// Distance from a sphere's centre to the contact point, m: radius - delta_n / 2, the lever
+/// LIGGGHTS uses both in the rotational relative velocity and in the torque (walls included).
+constexpr double contact_radius(double radius, double delta_n) { return radius - 0.5 * delta_n; }
+
+/// Velocity of i's contact point minus j's, m/s: v_i - v_j - (c_i w_i + c_j w_j) x n, with
+/// c = contact_radius(r, delta_n). A wall: v_j its velocity at the contact, w_j = 0.
+constexpr Vec3 contact_velocity(const Vec3& n, const Vec3& v_i, const Vec3& w_i, double c_i,
+                                const Vec3& v_j, const Vec3& w_j, double c_j) {
+  return v_i - v_j - cross(c_i * w_i + c_j * w_j, n);
+}
+
+/// Torque of the tangential force ft (acting on i) about a centre at lever c from the contact
+/// point: (-c n) x ft, N m. The same formula with c_j gives j's torque (j receives -ft at +c_j n).
+constexpr Vec3 contact_torque(double c, const Vec3& n, const Vec3& ft) { return cross(-c * n, ft); }
 
 /// Evaluate one contact.
 ///  n       unit normal pointing from body j to body i
 ///  delta_n overlap (> 0), m
-///  v_rel   velocity of i's contact point minus j's: v_i - v_j - (r_i w_i + r_j w_j) x n, m/s
+///  v_rel   velocity of i's contact point minus j's (contact_velocity()), m/s
 ///  r_star, m_star  effective radius and mass (wall: r_i, m_i)
 ///  dt      time step, s (integrates the tangential spring)
 ///  xi      tangential spring of this pair (history), m; updated in place
@@ -96,7 +130,7 @@ inline ContactForce hertz_mindlin(const PairCoefficients& c, const Vec3& n, doub
   const Vec3 vt = v_rel - vn * n;
 
   const double q = std::sqrt(r_star * delta_n);  // sqrt(R* dn)
-  const double sqrt_mq = std::sqrt(m_star * q);   // sqrt(m* sqrt(R* dn))
+  const double sqrt_mq = std::sqrt(m_star * q);  // sqrt(m* sqrt(R* dn))
   const double kn = (4.0 / 3.0) * c.e_star * q;
   const double kt = 8.0 * c.g_star * q;
   const double gn = -k56 * c.beta * std::sqrt(2.0 * c.e_star) * sqrt_mq;

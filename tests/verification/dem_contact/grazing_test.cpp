@@ -1,0 +1,121 @@
+// DESIGN §1's grazing check and the kernel's LIGGGHTS conventions.
+// Grazing: a paper grain (d = 6 mm, rho = 1140, E = 33 MPa, nu = 0.41, e = 0.5, mu = 0.25) hits a
+// wall of the same material at 1 m/s, 70 deg from the normal, dt = 2e-5 s. Oracle: rigid-body
+// gross sliding gives w' = 2.5 mu (1+e) v cos(70)/R = 106.9 rad/s (DESIGN's "107"). The
+// LIGGGHTS cap realises a tangential impulse above mu x the normal impulse (attractive tail
+// counted with |Fn|; dashpot added while |kt xi| < mu|Fn|): asserted > 1.02 mu J_n, and w' above
+// the rigid-body value; measured 114.2 rad/s at dt = 2e-5 (DESIGN quotes 113, see
+// docs/theory/contact.md). The strict cap never exceeds mu x the repulsive normal impulse
+// (asserted to round-off over several dt and angles). Convention tests: exact kernel identities.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "materials.hpp"
+#include "two_body.hpp"
+
+namespace ibdem::dem::test {
+namespace {
+
+constexpr double kDeg = kPi / 180.0;
+
+ImpactRecord graze(TangentialCap cap, double theta_deg, double dt, Body& a) {
+  const Material m = material(kPaperGrain, 0.5, 0.25);
+  const PairCoefficients c = combine(m, m, cap);
+  a = sphere(3e-3, kPaperGrain.density);
+  a.x = {0.0, 0.0, a.radius};
+  a.v = {std::sin(theta_deg * kDeg), 0.0, -std::cos(theta_deg * kDeg)};
+  TwoBody sim(c, dt);
+  const ImpactRecord rec = sim.collide(a, Wall{});
+  EXPECT_TRUE(rec.separated);
+  return rec;
+}
+
+TEST(HertzGrazing, LiggghtsCapExceedsCoulombImpulseStrictDoesNot) {
+  const double mu = 0.25;
+  const double w_rigid = 2.5 * mu * 1.5 * std::cos(70.0 * kDeg) / 3e-3;
+  EXPECT_NEAR(w_rigid, 107.0, 0.5);
+  Body a;
+  const ImpactRecord l = graze(TangentialCap::liggghts, 70.0, 2e-5, a);
+  const double w_l = a.w.y;
+  const ImpactRecord s = graze(TangentialCap::strict, 70.0, 2e-5, a);
+  std::printf(
+      "grazing 70 deg dt=2e-5: liggghts w=%.2f Jt/(mu Jn)=%.4f; strict w=%.2f "
+      "Jt/(mu Jn)=%.4f Jt/(mu Jn+)=%.4f; rigid-body %.2f\n",
+      w_l, norm(l.jt) / (mu * norm(l.jn)), a.w.y, norm(s.jt) / (mu * norm(s.jn)),
+      norm(s.jt) / (mu * s.jn_repulsive), w_rigid);
+  EXPECT_GT(norm(l.jt), 1.02 * mu * norm(l.jn));
+  EXPECT_GT(w_l, 1.02 * w_rigid);
+  for (double dt : {4e-5, 2e-5, 1e-5, 2e-6}) {
+    for (double theta : {45.0, 60.0, 70.0, 80.0}) {
+      const ImpactRecord r = graze(TangentialCap::strict, theta, dt, a);
+      EXPECT_LE(norm(r.jt), mu * r.jn_repulsive * (1.0 + 1e-12)) << dt << " " << theta;
+    }
+  }
+}
+
+PairCoefficients paper_pair(TangentialCap cap) {
+  const Material m = material(kPaperGrain, 0.5, 0.25);
+  return combine(m, m, cap);
+}
+
+TEST(HertzKernel, HistoryProjectedWithoutRescaling) {
+  const PairCoefficients c = paper_pair(TangentialCap::liggghts);
+  const Vec3 n{0.0, 0.0, 1.0};
+  Vec3 xi{1e-7, 0.0, 1e-7};  // history left from a previous normal
+  hertz_mindlin(c, n, 1e-4, Vec3{}, 1.5e-3, 6e-5, 1e-5, xi);
+  EXPECT_EQ(xi.x, 1e-7);  // tangential part kept, magnitude not restored
+  EXPECT_EQ(xi.z, 0.0);
+}
+
+TEST(HertzKernel, CapUsesTotalNormalForceAndAbsoluteValue) {
+  const PairCoefficients c = paper_pair(TangentialCap::liggghts);
+  const Vec3 n{0.0, 0.0, 1.0};
+  const double dn = 1e-4, r = 1.5e-3, m = 6e-5;
+  const double q = std::sqrt(r * dn), kn = 4.0 / 3.0 * c.e_star * q, kt = 8.0 * c.g_star * q;
+  const double gn = -2.0 * std::sqrt(5.0 / 6.0) * c.beta * std::sqrt(2.0 * c.e_star * q * m);
+  // Approaching at 0.1 m/s: Fn = kn dn + 0.1 gn. A spring between mu kn dn and mu Fn sticks.
+  const double fn = kn * dn + 0.1 * gn;
+  Vec3 xi{0.5 * c.mu * (kn * dn + fn) / kt, 0.0, 0.0};
+  ContactForce f = hertz_mindlin(c, n, dn, {0.0, 0.0, -0.1}, r, m, 0.0, xi);
+  EXPECT_NEAR(f.fn, fn, 1e-12 * fn);
+  EXPECT_FALSE(f.sliding);
+  // Receding fast: Fn < 0; LIGGGHTS still caps with mu|Fn| along -xi, strict gives no force.
+  Vec3 xi2{1e-3, 0.0, 0.0};  // kt xi2 = 11 N, far above mu|Fn|
+  f = hertz_mindlin(c, n, dn, {0.0, 0.0, 10.0}, r, m, 0.0, xi2);
+  ASSERT_LT(f.fn, 0.0);
+  EXPECT_TRUE(f.sliding);
+  EXPECT_NEAR(f.ft.x, -c.mu * std::abs(f.fn), 1e-12 * std::abs(f.fn));
+  Vec3 xi3{1e-3, 0.0, 0.0};
+  f = hertz_mindlin(paper_pair(TangentialCap::strict), n, dn, {0.0, 0.0, 10.0}, r, m, 0.0, xi3);
+  EXPECT_EQ(norm(f.ft), 0.0);
+  EXPECT_EQ(norm(xi3), 0.0);
+}
+
+TEST(HertzKernel, DampingAddedAfterCapWhileSticking) {
+  const PairCoefficients c = paper_pair(TangentialCap::liggghts);
+  const Vec3 n{0.0, 0.0, 1.0};
+  Vec3 xi;  // fresh contact, fast slip: spring zero, dashpot large
+  const ContactForce f = hertz_mindlin(c, n, 1e-5, {1.0, 0.0, 0.0}, 1.5e-3, 6e-5, 1e-9, xi);
+  EXPECT_FALSE(f.sliding);
+  EXPECT_GT(norm(f.ft), c.mu * f.fn);  // LIGGGHTS: |Ft| may exceed mu Fn
+  Vec3 xi2;
+  const ContactForce g = hertz_mindlin(paper_pair(TangentialCap::strict), n, 1e-5, {1.0, 0.0, 0.0},
+                                       1.5e-3, 6e-5, 1e-9, xi2);
+  EXPECT_NEAR(norm(g.ft), c.mu * g.fn, 1e-12 * g.fn);
+}
+
+TEST(HertzKernel, ContactPointAtRadiusMinusHalfOverlap) {
+  const Vec3 n{0.0, 0.0, 1.0};
+  EXPECT_EQ(contact_radius(3e-3, 1e-4), 3e-3 - 0.5e-4);
+  // i above a plane (n = +z) spinning w = 2 e_y: its lowest point moves at w x (-c n) = -2 e_x.
+  const Vec3 v = contact_velocity(n, {}, {0.0, 2.0, 0.0}, 1.0, {}, {}, 0.0);
+  EXPECT_EQ(v.x, -2.0);
+  const Vec3 t = contact_torque(
+      1.0, n, {-1.0, 0.0, 0.0});  // friction against +x slip spins i towards rolling (+y)
+  EXPECT_EQ(t.y, 1.0);
+}
+
+}  // namespace
+}  // namespace ibdem::dem::test
