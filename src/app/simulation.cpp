@@ -65,7 +65,10 @@ double Simulation::time() const { return fluid_step_ * case_.time.fluid_step; }
 void Simulation::open_outputs(bool restarting, double t) {
   if (restarting) {
     series_.emplace(io::CsvSeries::reopen(out_ / "series.csv", kSeriesHeader, t));
-    exits_csv_.emplace(io::CsvSeries::reopen(out_ / "exits.csv", kExitsHeader, t));
+    // One row per exit counted in the checkpoint (exit times fall inside DEM sub-steps, so a
+    // cut by time could disagree with the counters by a rounding of the clock).
+    exits_csv_.emplace(
+        io::CsvSeries::reopen_rows(out_ / "exits.csv", kExitsHeader, exited_outlet_ + exited_inlet_));
     particles_pvd_.emplace(io::PvdSeries::reload(out_ / "particles.pvd", t));
     contacts_pvd_.emplace(io::PvdSeries::reload(out_ / "contacts.pvd", t));
   } else {
