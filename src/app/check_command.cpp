@@ -1,0 +1,187 @@
+// check_command: validate a case and print its derived numbers (DESIGN §4, `ibdem check`).
+#include "app/check_command.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <ostream>
+#include <string>
+
+#include "core/constants.hpp"
+#include "geometry/pipe_path.hpp"
+#include "io/config/case_schema.hpp"
+
+namespace ibdem::app {
+namespace {
+
+// Estimates, stated so that the user can scale them (replace by bench/ measurements).
+constexpr double kBytesPerFluidCell = 200.0;      // ~25 doubles: u, v, w, their predictors and
+                                                  // forcing (9), p and 4 Poisson work arrays,
+                                                  // solid fraction, masks; multigrid levels (+1/7)
+constexpr double kBytesPerBoxCell = 1.0;          // the fluid/solid mask over the whole box
+constexpr double kBytesPerGrain = 600.0;          // state (position, velocity, spin, orientation,
+                                                  // force, torque: ~20 doubles) + ~10 contact
+                                                  // histories of 32 B + neighbour-list entries
+constexpr double kSecondsPerCellUpdate = 5e-7;    // one fluid step of one fluid cell, Poisson
+                                                  // solve included, on the 2-core reference machine
+constexpr double kSecondsPerParticleStep = 1e-6;  // one DEM step of one grain (contacts,
+                                                  // neighbour lists, integration)
+
+std::string g(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+void row(std::ostream& out, const std::string& name, const std::string& value,
+         const std::string& note = "") {
+  std::string line = "  " + name;
+  if (line.size() < 48) line.resize(48, ' ');
+  line += value;
+  if (!note.empty()) {
+    if (line.size() < 66) line.resize(66, ' ');
+    line += "  " + note;
+  }
+  out << line << "\n";
+}
+
+std::string human_bytes(double b) {
+  if (b >= 1e9) return g(b / 1e9) + " GB";
+  if (b >= 1e6) return g(b / 1e6) + " MB";
+  return g(b / 1e3) + " kB";
+}
+
+std::string human_seconds(double s) {
+  if (!std::isfinite(s)) return "inf";
+  if (s >= 86400.0) return g(s / 86400.0) + " days";
+  if (s >= 3600.0) return g(s / 3600.0) + " h";
+  if (s >= 60.0) return g(s / 60.0) + " min";
+  return g(s) + " s";
+}
+
+}  // namespace
+
+int check_command(const io::Case& c, std::ostream& out) {
+  io::validate(c);
+  const geometry::PipePath pipe(c.pipe);
+
+  out << "Case \"" << c.title << "\": valid.\n\n";
+  out << "Keys that differ from the defaults (`ibdem show-config` prints every key):\n";
+  const io::Case defaults;
+  int changed = 0;
+  for (const auto& e : io::case_schema()) {
+    if (e.equal(c, defaults)) continue;
+    std::string v = e.write(c);
+    if (v.empty()) v = "(unset)";
+    for (char& ch : v)
+      if (ch == '\n') ch = ' ';
+    out << "  " << e.key << " = " << v << "\n";
+    ++changed;
+  }
+  if (changed == 0) out << "  (none: the paper's elbow)\n";
+
+  const double d = c.particles.diameter, big_d = c.pipe.diameter;
+  const double rho_f = c.fluid.density, mu_f = c.fluid.viscosity, nu_f = mu_f / rho_f;
+  const double rho_s = c.particles.density;
+  const double u = c.inlet.max_velocity();
+  const double volume = io::grain_volume(c), mass = io::grain_mass(c);
+  const double g_abs = norm(c.dem.gravity);
+  const double s_ratio = rho_s / rho_f;
+  const double re_pipe = rho_f * u * big_d / mu_f;
+  const double re_p = rho_f * u * d / mu_f;
+  const double dt = c.time.fluid_step, dt_dem = c.time.dem_step();
+  const double h = d / c.grid.cells_per_diameter;
+  const double v_max = c.contact.max_impact_speed;
+  const double tc_pp_01 = io::hertz_time_grain_grain(c, 0.1);
+  const double tc_pw_01 = io::hertz_time_grain_wall(c, 0.1);
+  const double tc_pp = io::hertz_time_grain_grain(c, v_max);
+  const double tc_pw = io::hertz_time_grain_wall(c, v_max);
+  const double t_r = io::rayleigh_time(c);
+
+  out << "\nDimensionless groups (U = " << g(u) << " m/s, the "
+      << (c.inlet.schedule.empty() ? "inlet velocity" : "largest scheduled inlet velocity")
+      << "):\n";
+  row(out, "D/d", g(big_d / d));
+  row(out, "density ratio S = rho_s/rho_f", g(s_ratio));
+  row(out, "pipe Re = rho_f U D / mu_f", g(re_pipe));
+  row(out, "particle Re_p = rho_f U d / mu_f", g(re_p));
+  row(out, "Stokes number St = S Re_p / 9", g(s_ratio * re_p / 9.0));
+
+  out << "\nGrain:\n";
+  row(out, "volume", g(volume) + " m3");
+  row(out, "mass", g(mass) + " kg");
+  row(out, "net weight (rho_s - rho_f) V g", g((rho_s - rho_f) * volume * g_abs) + " N",
+      std::string("(") + g(100.0 * (rho_s - rho_f) / rho_s) + " % of the weight)");
+
+  out << "\nContact times and the DEM step:\n";
+  row(out, "Hertz t_c grain-grain at 0.1 m/s", g(tc_pp_01) + " s");
+  row(out, "Hertz t_c grain-wall at 0.1 m/s", g(tc_pw_01) + " s");
+  row(out, "Hertz t_c grain-grain at " + g(v_max) + " m/s", g(tc_pp) + " s",
+      "(contact.max_impact_speed)");
+  row(out, "Hertz t_c grain-wall at " + g(v_max) + " m/s", g(tc_pw) + " s");
+  row(out, "Rayleigh time T_R", g(t_r) + " s");
+  row(out, "DEM step dt / dem_substeps", g(dt_dem) + " s");
+  const double tc_min_01 = std::min(tc_pp_01, tc_pw_01), tc_min = std::min(tc_pp, tc_pw);
+  row(out, "DEM step / t_c at 0.1 m/s", g(dt_dem / tc_min_01),
+      std::string("(") + g(tc_min_01 / dt_dem) + " steps per contact)");
+  row(out, "DEM step / t_c at max_impact_speed", g(dt_dem / tc_min), "(limit 0.2)");
+  row(out, "DEM step / T_R", g(dt_dem / t_r), "(paper §2.2 aims at < 0.1)");
+
+  out << "\nFluid grid ("
+      << (c.coupling.mode == io::CouplingMode::none
+              ? "coupling.mode = \"none\": not solved, estimates only"
+              : "solved")
+      << "):\n";
+  row(out, "cell size h = d / cells_per_diameter", g(h) + " m", "(D/h = " + g(big_d / h) + ")");
+  row(out, "CFL = U dt / h", g(u * dt / h));
+  row(out, "viscous number nu dt / h^2", g(nu_f * dt / (h * h)));
+  row(out, "cell Peclet U h / nu", g(u * h / nu_f));
+  const geometry::Aabb box = pipe.bounding_box();
+  const Vec3 ext = box.hi - box.lo;
+  row(out, "bounding box lo",
+      std::string("[") + g(box.lo.x) + ", " + g(box.lo.y) + ", " + g(box.lo.z) + "] m");
+  row(out, "bounding box hi",
+      std::string("[") + g(box.hi.x) + ", " + g(box.hi.y) + ", " + g(box.hi.z) + "] m");
+  const double nx = std::ceil(ext.x / h), ny = std::ceil(ext.y / h), nz = std::ceil(ext.z / h);
+  const double box_cells = nx * ny * nz;
+  const double length = pipe.length();
+  const double fluid_cells = kPi / 4.0 * big_d * big_d * length / (h * h * h);
+  row(out, "box cells", g(nx) + " x " + g(ny) + " x " + g(nz) + " = " + g(box_cells));
+  row(out, "fluid cells (pipe volume / h^3)", g(fluid_cells),
+      std::string("(") + g(100.0 * fluid_cells / box_cells) + " % of the box)");
+  row(out, "centreline length", g(length) + " m");
+
+  // Grains in the pipe: Gamma times the residence time L/U, within the insertion window.
+  const auto& ins = c.insertion;
+  const double residence = length / u;
+  const double window = std::max(0.0, std::min(ins.end_time, c.time.end) - ins.start_time);
+  const double grains = ins.rate * std::min(residence, window);
+  out << "\nGrains, memory and run time (estimates):\n";
+  row(out, "residence time L / U", g(residence) + " s");
+  row(out, "grains in the pipe ~ Gamma min(L/U, window)", g(grains),
+      "(Gamma = " + g(ins.rate) + " /s)");
+  const bool fluid_solved = c.coupling.mode != io::CouplingMode::none;
+  const double mem_fluid = fluid_cells * kBytesPerFluidCell + box_cells * kBytesPerBoxCell;
+  const double mem_grains = grains * kBytesPerGrain;
+  row(out, "memory, fluid", human_bytes(mem_fluid),
+      std::string("(") + g(kBytesPerFluidCell) + " B per fluid cell + " + g(kBytesPerBoxCell) +
+          " B per box cell)");
+  row(out, "memory, grains", human_bytes(mem_grains),
+      std::string("(") + g(kBytesPerGrain) + " B per grain)");
+  row(out, "memory, total", human_bytes((fluid_solved ? mem_fluid : 0.0) + mem_grains),
+      fluid_solved ? "" : "(grains only: the fluid is not solved)");
+  const double fluid_steps = std::ceil(c.time.end / dt);
+  const double dem_steps = fluid_steps * c.time.dem_substeps;
+  const double t_fluid = fluid_cells * fluid_steps * kSecondsPerCellUpdate;
+  const double t_dem = grains * dem_steps * kSecondsPerParticleStep;
+  row(out, "fluid steps, DEM steps", g(fluid_steps) + ", " + g(dem_steps));
+  row(out, "run time, fluid", human_seconds(t_fluid),
+      std::string("(") + g(kSecondsPerCellUpdate) + " s per cell-update)");
+  row(out, "run time, DEM", human_seconds(t_dem),
+      std::string("(") + g(kSecondsPerParticleStep) + " s per particle-step, full pipe)");
+  row(out, "run time, total", human_seconds((fluid_solved ? t_fluid : 0.0) + t_dem),
+      fluid_solved ? "" : "(DEM only)");
+  return 0;
+}
+
+}  // namespace ibdem::app

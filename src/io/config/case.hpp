@@ -1,0 +1,125 @@
+#pragma once
+// Case: one simulation case as read from a TOML case file (docs/case-file.md), every key with its
+// unit and default. The module config structs are owned by their modules (dem/dem_config.hpp,
+// geometry/pipe_path.hpp); the tables that have no module yet are defined here. The schema
+// (case_schema.hpp) maps each key to a member; read_case fills, validate checks, to_toml writes.
+#include <array>
+#include <filesystem>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "dem/dem_config.hpp"
+#include "geometry/pipe_path.hpp"
+
+namespace ibdem::io {
+
+/// [fluid]: the carrier liquid (incompressible, Newtonian).
+struct FluidConfig {
+  double density = 1000.0;    // kg/m3
+  double viscosity = 1.0e-3;  // dynamic viscosity, Pa s
+};
+
+/// One point of an inlet velocity schedule: time (s), velocity (m/s).
+struct SchedulePoint {
+  double time = 0.0;      // s
+  double velocity = 0.0;  // m/s
+  friend bool operator==(const SchedulePoint&, const SchedulePoint&) = default;
+};
+
+/// [inlet]: uniform inlet velocity, constant or a piecewise-linear schedule in time.
+struct InletConfig {
+  double velocity = 0.06;               // m/s, used when the schedule is empty
+  std::vector<SchedulePoint> schedule;  // times increasing; held constant outside its range
+  /// Inlet velocity at time t (m/s).
+  double velocity_at(double t) const;
+  /// Largest inlet velocity over the run (m/s).
+  double max_velocity() const;
+};
+
+/// [coupling] mode. `resolved` is reserved: rejected by validate() until the coupling exists.
+enum class CouplingMode { none, resolved };
+
+struct CouplingConfig {
+  CouplingMode mode = CouplingMode::none;
+};
+
+/// [grid]: the uniform Cartesian fluid grid.
+struct GridConfig {
+  double cells_per_diameter = 6.0;  // h = particles.diameter / cells_per_diameter
+};
+
+/// [time]: time stepping.
+struct TimeConfig {
+  double end = 10.0;           // s, simulated time
+  double fluid_step = 1.0e-3;  // s
+  int dem_substeps = 50;       // DEM steps per fluid step
+  double dem_step() const { return fluid_step / dem_substeps; }
+};
+
+/// [output]: what is written and how often.
+struct OutputConfig {
+  double every = 0.05;            // s of simulated time between outputs (series, VTK, dump)
+  double checkpoint_every = 1.0;  // s of simulated time between checkpoints
+  bool vtk = true;                // particles, contacts and fluid as VTK
+  bool dump = true;               // LAMMPS-style text dump of the particles
+  double progress_every = 10.0;   // s of wall-clock time between progress log lines
+};
+
+/// [analysis]: the paper's averaging regions (DESIGN §2).
+struct AnalysisConfig {
+  std::array<double, 2> horizontal{0.0381, 0.0635};  // x-range of the horizontal region, m
+  std::array<double, 2> vertical{0.0508, 0.0762};    // z-range of the vertical region, m
+};
+
+struct Case {
+  std::string title = "Elbow, DEM only: U = 0.06 m/s, Gamma = 50 /s";
+  geometry::PipeSpec pipe = geometry::PipeSpec::paper_elbow();
+  FluidConfig fluid;
+  InletConfig inlet;
+  CouplingConfig coupling;
+  dem::ParticleConfig particles;
+  dem::Material wall = dem::ParticleConfig{}.material;  // each omitted key: the particles' value
+  dem::ContactConfig contact;
+  dem::EngineConfig dem;  // dem.fluid_density is not a key: read_case sets it to fluid.density
+  dem::InsertionConfig insertion;
+  GridConfig grid;
+  TimeConfig time;
+  OutputConfig output;
+  AnalysisConfig analysis;
+};
+
+/// Parse a case from TOML text and apply `--set` overrides ("key=value", the value a TOML value,
+/// e.g. "insertion.rate=100", "inlet.schedule=[[0,0.06],[1,0.07]]"). Throws InputError for a
+/// syntax error (key "<file>", line and column in the reason), an unknown key, a wrong type, or a
+/// malformed override. Does not check values: call validate().
+Case read_case(std::string_view toml_text, std::span<const std::string> overrides = {});
+/// read_case on the contents of a file (InputError if it cannot be read).
+Case read_case_file(const std::filesystem::path& path, std::span<const std::string> overrides = {});
+
+/// Check every value and the rules between them (positive sizes, d < D, restitution in (0, 1],
+/// DEM step <= 1/5 of the Hertz contact time, insertion region inside the pipe, ...). Throws
+/// InputError naming the key, the value and the rule on the first violation.
+void validate(const Case& c);
+
+/// The resolved case as TOML, every key written (defaults filled); read_case(to_toml(c)) == c.
+std::string to_toml(const Case& c);
+
+/// Schema-wise equality: every key of the two cases has the same value.
+bool same_case(const Case& a, const Case& b);
+
+/// Derived scales of a case (SI). Hertz times are for elastic impacts at normal speed v (m/s),
+/// grain-grain (R* = d/4, m* = m/2) and grain-wall (R* = d/2, m* = m);
+/// dem/contact/contact_times.hpp.
+double grain_volume(const Case& c);
+double grain_mass(const Case& c);
+double hertz_time_grain_grain(const Case& c, double v);
+double hertz_time_grain_wall(const Case& c, double v);
+/// Rayleigh time of the grains, s.
+double rayleigh_time(const Case& c);
+
+/// docs/case-file.md, generated from the schema: intro, a full example, one table per section.
+std::string case_file_reference_markdown();
+
+}  // namespace ibdem::io

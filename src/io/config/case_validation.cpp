@@ -1,0 +1,174 @@
+// validate: every rule a case must satisfy before a run starts (CaNS's `sanity`, STYLE.md). Each
+// violation throws InputError(key, value, reason), the reason stating the rule and, where it
+// helps, the number that would satisfy it.
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "core/error.hpp"
+#include "geometry/pipe_path.hpp"
+#include "io/config/case.hpp"
+#include "io/config/toml_text.hpp"
+
+namespace ibdem::io {
+namespace {
+
+// A key's value, exact; and a derived number, to 4 significant digits.
+std::string num(double v) { return float_text(v); }
+std::string sig(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+std::string vec(const Vec3& v) { return "[" + num(v.x) + ", " + num(v.y) + ", " + num(v.z) + "]"; }
+
+bool finite(const Vec3& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+// x > 0 and finite (NaN fails every comparison, so each rule is written to fail on NaN).
+void positive(const char* key, double x, const char* what = "must be finite and > 0") {
+  if (!(x > 0.0 && std::isfinite(x))) throw InputError(key, num(x), what);
+}
+
+void positive_or_inf(const char* key, double x) {
+  if (!(x > 0.0)) throw InputError(key, num(x), "must be > 0 (inf: never)");
+}
+
+void non_negative(const char* key, double x) {
+  if (!(x >= 0.0 && std::isfinite(x))) throw InputError(key, num(x), "must be finite and >= 0");
+}
+
+void check_material(const std::string& table, const dem::Material& m, bool allow_rigid) {
+  const std::string k = table + ".";
+  if (allow_rigid ? !(m.youngs_modulus > 0.0)
+                  : !(m.youngs_modulus > 0.0 && std::isfinite(m.youngs_modulus)))
+    throw InputError(k + "youngs_modulus", num(m.youngs_modulus),
+                     allow_rigid ? "must be > 0 (inf: rigid wall)" : "must be finite and > 0");
+  if (!(m.poisson_ratio > -1.0 && m.poisson_ratio < 0.5))
+    throw InputError(k + "poisson_ratio", num(m.poisson_ratio),
+                     "must be in (-1, 0.5) for an isotropic elastic solid");
+  if (!(m.restitution > 0.0 && m.restitution <= 1.0))
+    throw InputError(k + "restitution", num(m.restitution),
+                     "must be in (0, 1]: 0 has no finite damping (ln e), above 1 creates energy");
+  if (!(m.friction >= 0.0 && std::isfinite(m.friction)))
+    throw InputError(k + "friction", num(m.friction), "must be finite and >= 0");
+}
+
+}  // namespace
+
+void validate(const Case& c) {
+  // [pipe] and [particles] sizes: the grain must fit in the pipe.
+  positive("pipe.diameter", c.pipe.diameter);
+  const geometry::PipePath pipe(c.pipe);  // checks origin, direction and every path segment
+  positive("particles.diameter", c.particles.diameter);
+  if (!(c.particles.diameter < c.pipe.diameter))
+    throw InputError(
+        "particles.diameter", num(c.particles.diameter),
+        "a grain must be smaller than the pipe: pipe.diameter = " + num(c.pipe.diameter) +
+            " m gives D/d = " + sig(c.pipe.diameter / c.particles.diameter) +
+            ", which must be > 1");
+  positive("particles.density", c.particles.density);
+  check_material("particles", c.particles.material, false);
+  check_material("wall", c.wall, true);
+
+  // [fluid], [inlet], [coupling]
+  positive("fluid.density", c.fluid.density);
+  positive("fluid.viscosity", c.fluid.viscosity);
+  if (c.inlet.schedule.empty()) {
+    positive("inlet.velocity", c.inlet.velocity);
+  } else {
+    const auto& s = c.inlet.schedule;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      const std::string k = "inlet.schedule[" + std::to_string(i) + "]";
+      const std::string v = std::string("[") + num(s[i].time) + ", " + num(s[i].velocity) + "]";
+      if (!std::isfinite(s[i].time)) throw InputError(k, v, "the time must be finite");
+      if (!(s[i].velocity >= 0.0 && std::isfinite(s[i].velocity)))
+        throw InputError(k, v, "the velocity must be finite and >= 0");
+      if (i > 0 && !(s[i].time > s[i - 1].time))
+        throw InputError(
+            k, v, "times must increase: the previous point is at t = " + num(s[i - 1].time) + " s");
+    }
+    if (!(c.inlet.max_velocity() > 0.0))
+      throw InputError("inlet.schedule", "[...]", "the velocity must be > 0 somewhere");
+  }
+  if (c.coupling.mode == CouplingMode::resolved)
+    throw InputError("coupling.mode", "\"resolved\"",
+                     "reserved: the resolved fluid coupling is not implemented yet; use \"none\"");
+
+  // [contact], [dem]
+  positive("contact.max_impact_speed", c.contact.max_impact_speed);
+  positive("dem.skin", c.dem.skin);
+  if (!finite(c.dem.gravity)) throw InputError("dem.gravity", vec(c.dem.gravity), "must be finite");
+
+  // [grid], [time]: the DEM step must resolve the shortest Hertz contact.
+  positive("grid.cells_per_diameter", c.grid.cells_per_diameter);
+  positive("time.end", c.time.end);
+  positive("time.fluid_step", c.time.fluid_step);
+  if (!(c.time.dem_substeps >= 1))
+    throw InputError("time.dem_substeps", std::to_string(c.time.dem_substeps), "must be >= 1");
+  {
+    const double v = c.contact.max_impact_speed;
+    const double t_pp = hertz_time_grain_grain(c, v);
+    const double t_pw = hertz_time_grain_wall(c, v);
+    const double t_c = std::min(t_pp, t_pw);
+    const double dt = c.time.dem_step();
+    if (!(dt <= t_c / 5.0)) {
+      const double need = std::ceil(c.time.fluid_step / (t_c / 5.0));
+      throw InputError(
+          "time.dem_substeps", std::to_string(c.time.dem_substeps),
+          "DEM step time.fluid_step / time.dem_substeps = " + sig(dt) +
+              " s is above a fifth of the Hertz contact time at contact.max_impact_speed = " +
+              num(v) + " m/s (" + (t_pp <= t_pw ? "grain-grain" : "grain-wall") +
+              " t_c = " + sig(t_c) + " s, limit " + sig(t_c / 5.0) + " s); use dem_substeps >= " +
+              (need < 2e9 ? std::to_string(static_cast<long long>(need)) : sig(need)) +
+              " or a smaller fluid_step");
+    }
+  }
+
+  // [insertion]: the slab must lie in the pipe and hold a grain.
+  const auto& ins = c.insertion;
+  const double length = pipe.length();
+  if (!(ins.rate >= 0.0 && std::isfinite(ins.rate)))
+    throw InputError("insertion.rate", num(ins.rate), "must be finite and >= 0 grains per second");
+  if (!(ins.region_start >= 0.0))
+    throw InputError("insertion.region_start", num(ins.region_start),
+                     "the insertion region must start inside the pipe (>= 0 m from the inlet)");
+  if (!(ins.region_length >= c.particles.diameter && std::isfinite(ins.region_length)))
+    throw InputError("insertion.region_length", num(ins.region_length),
+                     "must be finite and >= particles.diameter = " + num(c.particles.diameter) +
+                         " m to hold a grain");
+  if (!(ins.region_start < length))
+    throw InputError("insertion.region_start", num(ins.region_start),
+                     "the insertion region starts beyond the outlet: the pipe's centreline is " +
+                         sig(length) + " m long");
+  if (!(ins.region_start + ins.region_length <= length))
+    throw InputError("insertion.region_length", num(ins.region_length),
+                     "the insertion region [" + num(ins.region_start) + ", " +
+                         num(ins.region_start + ins.region_length) +
+                         "] m ends outside the pipe, whose centreline is " + sig(length) +
+                         " m long");
+  non_negative("insertion.start_time", ins.start_time);
+  if (!(ins.end_time >= ins.start_time))
+    throw InputError("insertion.end_time", num(ins.end_time),
+                     "must be >= insertion.start_time = " + num(ins.start_time) + " s");
+  if (ins.speed) non_negative("insertion.speed", *ins.speed);
+  if (!(ins.attempts >= 1))
+    throw InputError("insertion.attempts", std::to_string(ins.attempts), "must be >= 1");
+
+  // [output]
+  positive("output.every", c.output.every);
+  positive_or_inf("output.checkpoint_every", c.output.checkpoint_every);
+  positive_or_inf("output.progress_every", c.output.progress_every);
+
+  // [analysis]: ranges ordered.
+  for (const auto& [key, r] : {std::pair{"analysis.horizontal", c.analysis.horizontal},
+                               std::pair{"analysis.vertical", c.analysis.vertical}}) {
+    if (!(std::isfinite(r[0]) && std::isfinite(r[1]) && r[0] < r[1]))
+      throw InputError(key, "[" + num(r[0]) + ", " + num(r[1]) + "]",
+                       "must be a finite range [lo, hi] with lo < hi");
+  }
+}
+
+}  // namespace ibdem::io
