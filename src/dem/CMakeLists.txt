@@ -10,3 +10,8 @@ if(_type STREQUAL "INTERFACE_LIBRARY")
 else()
   target_link_libraries(ibdem_dem PUBLIC ibdem_geometry)
 endif()
+# The contact loops call sqrt on values known to be >= 0 and never read errno: let the compiler
+# inline sqrt and hoist loop-invariant ones.
+if(NOT _type STREQUAL "INTERFACE_LIBRARY")
+  target_compile_options(ibdem_dem PRIVATE -fno-math-errno)
+endif()

@@ -34,11 +34,11 @@ struct EngineConfig {
 
 /// [insertion]: grains enter in a slab of the pipe next to the inlet at a steady rate.
 struct InsertionConfig {
-  double rate = 50.0;                                          // grains per second (Gamma)
-  std::uint64_t seed = 1;                                      // random seed
-  double region_start = 0.0;                                   // m of centreline from the inlet
-  double region_length = 0.0254;                               // m of centreline
-  double start_time = 0.0;                                     // s
+  double rate = 50.0;                                         // grains per second (Gamma)
+  std::uint64_t seed = 1;                                     // random seed
+  double region_start = 0.0;                                  // m of centreline from the inlet
+  double region_length = 0.0254;                              // m of centreline
+  double start_time = 0.0;                                    // s
   double end_time = std::numeric_limits<double>::infinity();  // s
   std::optional<double> speed;  // m/s along the axis; unset: the inlet water velocity
   int attempts = 200;           // random tries per grain before it is counted as not inserted

@@ -1,0 +1,587 @@
+// DemSystem: velocity Verlet, neighbour rebuilds with history transfer, contact forces, walls,
+// removal and state access (algorithm in dem_system.hpp).
+#include "dem/dem_system.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <utility>
+
+#include "core/constants.hpp"
+#include "core/error.hpp"
+#include "dem/neighbor/neighbor_list.hpp"
+
+namespace ibdem::dem {
+
+namespace {
+
+// Below this many grains a loop runs on one thread: the fork/join costs more than the work
+// (results do not depend on the thread count either way).
+constexpr std::size_t kParallelMin = 512;
+
+bool nonzero(const Vec3& a) { return a.x != 0.0 || a.y != 0.0 || a.z != 0.0; }
+
+}  // namespace
+
+DemSystem::DemSystem(const ParticleConfig& particle, const Material& wall,
+                     const ContactConfig& contact, const EngineConfig& engine,
+                     std::optional<geometry::PipePath> pipe, std::vector<geometry::Plane> planes,
+                     std::optional<PeriodicBox> box)
+    : particle_(particle),
+      wall_material_(wall),
+      contact_(contact),
+      engine_(engine),
+      pipe_(std::move(pipe)),
+      planes_(std::move(planes)),
+      box_(box),
+      list_(std::make_unique<NeighborList>()) {
+  if (!(particle_.diameter > 0.0)) {
+    throw InputError("particles.diameter", std::to_string(particle_.diameter), "must be > 0");
+  }
+  if (!(particle_.density > 0.0)) {
+    throw InputError("particles.density", std::to_string(particle_.density), "must be > 0");
+  }
+  if (!(engine_.skin > 0.0)) {
+    throw InputError("dem.skin", std::to_string(engine_.skin), "must be > 0");
+  }
+  if (!(engine_.fluid_density >= 0.0)) {
+    throw InputError("dem.fluid_density", std::to_string(engine_.fluid_density), "must be >= 0");
+  }
+  for (const Material* m : {&particle_.material, &wall_material_}) {
+    if (!(m->restitution > 0.0 && m->restitution <= 1.0)) {
+      throw InputError("restitution", std::to_string(m->restitution), "must be in (0, 1]");
+    }
+    if (!(m->friction >= 0.0)) {
+      throw InputError("friction", std::to_string(m->friction), "must be >= 0");
+    }
+  }
+  for (auto& pl : planes_) {
+    const double len = norm(pl.normal);
+    if (!(len > 0.0)) throw InputError("plane.normal", "0", "must be non-zero");
+    pl.normal /= len;
+  }
+  if (box_) {
+    for (int a = 0; a < 3; ++a) {
+      if (box_->periodic[a] && !(box_->hi[a] > box_->lo[a])) {
+        throw InputError("box", "axis " + std::to_string(a), "periodic axis needs hi > lo");
+      }
+    }
+  }
+  pair_coef_ = combine(particle_.material, particle_.material, contact_.tangential_cap,
+                       contact_.limit_force);
+  wall_coef_ =
+      combine(particle_.material, wall_material_, contact_.tangential_cap, contact_.limit_force);
+  p_.wall_slots = (pipe_ ? 1 : 0) + static_cast<int>(planes_.size());
+  scratch_.wall_slots = p_.wall_slots;
+}
+
+DemSystem::~DemSystem() = default;
+
+double DemSystem::mass_of(double radius) const {
+  return particle_.density * (4.0 / 3.0) * kPi * radius * radius * radius;
+}
+
+std::uint64_t DemSystem::add_grain(const GrainInit& g) {
+  detach_history();
+  const double r = g.radius > 0.0 ? g.radius : 0.5 * particle_.diameter;
+  const double m = mass_of(r);
+  const std::uint64_t id = next_id_++;
+  p_.push_back(id, r, m, 0.4 * m * r * r, g.x, g.v, g.omega, g.insertion_time, g.quadrant);
+  // Body force (gravity and buoyancy), so that the first half-kick is right (no contacts: the
+  // caller places grains without overlap).
+  const double volume = (4.0 / 3.0) * kPi * r * r * r;
+  p_.force.back() = (m - engine_.fluid_density * volume) * engine_.gravity;
+  ++layout_version_;
+  return id;
+}
+
+std::ptrdiff_t DemSystem::index_of(std::uint64_t id) const {
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    if (p_.id[i] == id) return static_cast<std::ptrdiff_t>(i);
+  }
+  return -1;
+}
+
+void DemSystem::invalidate_neighbours() { detach_history(); }
+
+// Move the pair springs from the list into pending_ (keyed by ids) and mark the list invalid.
+void DemSystem::detach_history() {
+  if (!list_valid_) return;
+  pending_.clear();
+  const NeighborList& nl = *list_;
+  const std::size_t n = nl.grain_count();
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::uint32_t p = nl.start[i]; p < nl.start[i + 1]; ++p) {
+      if (!nonzero(pair_[p].xi)) continue;
+      const std::uint64_t a = p_.id[i], b = p_.id[nl.nbr[p]];
+      // The spring is i's displacement relative to j; swapping the roles flips its sign.
+      if (a < b) {
+        pending_.push_back({a, b, pair_[p].xi});
+      } else {
+        pending_.push_back({b, a, -pair_[p].xi});
+      }
+    }
+  }
+  list_valid_ = false;
+}
+
+void DemSystem::rebuild() {
+  detach_history();
+  const std::size_t n = p_.size();
+  // Wrap periodic coordinates into [lo, hi).
+  if (box_) {
+    for (int a = 0; a < 3; ++a) {
+      if (!box_->periodic[a]) continue;
+      const double lo = box_->lo[a], len = box_->hi[a] - box_->lo[a];
+      for (std::size_t i = 0; i < n; ++i) {
+        double& c = p_.x[i][a];
+        if (c < lo || c >= lo + len) {
+          c -= len * std::floor((c - lo) / len);
+          if (c >= lo + len) c -= len;  // rounding
+          if (c < lo) c = lo;
+        }
+      }
+    }
+  }
+  p_.x_ref = p_.x;
+  build_from_reference();
+}
+
+// Sort, build the list and the near-wall flags from p_.x_ref, and attach pending_ springs.
+void DemSystem::build_from_reference() {
+  NeighborList& nl = *list_;
+  const PeriodicBox* box = box_ ? &*box_ : nullptr;
+  nl.setup_grid(p_.x_ref, p_.radius, engine_.skin, box);
+  if (nl.sort_order(p_.x_ref, order_)) {
+    p_.permute(order_, scratch_);
+    ++layout_version_;
+  }
+  nl.build(p_.x_ref, p_.radius);
+  ++builds_;
+
+  const std::size_t n = p_.size();
+  const std::size_t n_pairs = nl.pair_count();
+  pair_.assign(n_pairs, PairData{});
+  hit_q_.resize(n_pairs);
+  hit_i_.resize(n_pairs);
+  pair_touch_.assign(n_pairs, 0);
+
+  // Attach the springs by id: sorted (id, index) table, binary search.
+  id_index_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) id_index_[i] = {p_.id[i], static_cast<std::uint32_t>(i)};
+  std::sort(id_index_.begin(), id_index_.end());
+  auto find = [&](std::uint64_t id) -> std::ptrdiff_t {
+    auto it = std::lower_bound(id_index_.begin(), id_index_.end(),
+                               std::pair<std::uint64_t, std::uint32_t>{id, 0});
+    if (it == id_index_.end() || it->first != id) return -1;
+    return it->second;
+  };
+  for (const PairHistory& h : pending_) {
+    const std::ptrdiff_t ia = find(h.id_a), ib = find(h.id_b);
+    if (ia < 0 || ib < 0) continue;
+    const auto i = static_cast<std::uint32_t>(std::min(ia, ib));
+    const auto j = static_cast<std::uint32_t>(std::max(ia, ib));
+    const Vec3 xi = ia < ib ? h.xi : -h.xi;
+    for (std::uint32_t p = nl.start[i]; p < nl.start[i + 1]; ++p) {
+      if (nl.nbr[p] == j) {
+        pair_[p].xi = xi;
+        pair_touch_[p] = 1;  // so that the spring is reset if the contact has opened
+        break;
+      }
+    }
+  }
+  pending_.clear();
+
+  // Grains that may touch a wall before the next build: the distance to a wall is 1-Lipschitz
+  // in x and no grain moves more than skin/2 between builds; skin is the margin used.
+  const auto ws = static_cast<std::size_t>(p_.wall_slots);
+  near_wall_.assign(n * ws, 0);
+  wall_f_.assign(n * ws, Vec3{});
+  wall_ft_.assign(n * ws, Vec3{});
+  wall_n_.assign(n * ws, Vec3{});
+  wall_delta_.assign(n * ws, 0.0);
+  const double margin = engine_.skin;
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
+  for (std::size_t i = 0; i < n; ++i) {
+    std::size_t k = 0;
+    const Vec3 x = p_.x_ref[i];
+    const double r = p_.radius[i];
+    if (pipe_) {
+      const geometry::WallQuery q = pipe_->query(x, p_.wall_hint[i]);
+      p_.wall_hint[i] = q.center.segment;
+      near_wall_[i * ws + k] = q.signed_distance + r + margin > 0.0;
+      ++k;
+    }
+    for (const geometry::Plane& pl : planes_) {
+      near_wall_[i * ws + k] = r + margin - dot(x - pl.point, pl.normal) > 0.0;
+      ++k;
+    }
+    for (std::size_t s = 0; s < ws; ++s) {
+      if (!near_wall_[i * ws + s]) p_.wall_xi[i * ws + s] = Vec3{};
+    }
+  }
+  list_valid_ = true;
+}
+
+void DemSystem::step(double dt) {
+  const std::size_t n = p_.size();
+  const double half = 0.5 * dt;
+  const double limit2 = 0.25 * engine_.skin * engine_.skin;
+  double max_d2 = 0.0;
+  Particles& p = p_;
+  // 1. first half-kick and drift
+#pragma omp parallel for schedule(static) reduction(max : max_d2) if (n >= kParallelMin)
+  for (std::size_t i = 0; i < n; ++i) {
+    p.v[i] += (half * p.inv_mass[i]) * p.force[i];
+    p.omega[i] += (half * p.inv_inertia[i]) * p.torque[i];
+    p.x[i] += dt * p.v[i];
+    p.force[i] = Vec3{};  // accumulated afresh by compute_forces
+    p.torque[i] = Vec3{};
+    const double d2 = norm2(p.x[i] - p.x_ref[i]);
+    // NaN compares false: a NaN position forces a rebuild (and is caught there).
+    max_d2 = std::max(max_d2, d2 == d2 ? d2 : 2.0 * limit2 + 1.0);
+  }
+  // 2. neighbour list
+  if (!list_valid_ || max_d2 > limit2) rebuild();
+  // 3.-4. forces and second half-kick
+  compute_forces(dt);
+  time_ += dt;
+  ++step_count_;
+}
+
+void DemSystem::compute_forces(double dt) {
+  const NeighborList& nl = *list_;
+  Particles& p = p_;
+  const std::size_t n = p.size();
+  const PairCoefficients pc = pair_coef_;
+  const PairCoefficients wc = wall_coef_;
+  const std::uint32_t* start = nl.start.data();
+  const std::uint32_t* near_end = nl.near_end.data();
+  const std::uint32_t* nbr = nl.nbr.data();
+  const std::uint8_t* code = nl.shift.data();
+  const Vec3* shifts = nl.shifts.data();
+  PairData* pd = pair_.data();
+  unsigned char* touch = pair_touch_.data();
+  Vec3* force = p.force.data();
+  Vec3* torque = p.torque.data();
+  const Vec3* x = p.x.data();
+  const Vec3* v = p.v.data();
+  const Vec3* w = p.omega.data();
+  const double* rad = p.radius.data();
+  const double* mass = p.mass.data();
+
+  // Pair q of grain i: is it in contact? (An opened contact loses its spring here.)
+  auto touching = [=](std::size_t i, std::uint32_t q) {
+    const std::uint32_t j = nbr[q];
+    const Vec3 d = x[i] - x[j] + shifts[code[q]];
+    const double cut = rad[i] + rad[j];
+    if (norm2(d) < cut * cut) return true;
+    if (touch[q]) {
+      touch[q] = 0;
+      pd[q] = PairData{};
+    }
+    return false;
+  };
+  // Contact q of grain i: force on i added to force[i], reaction to force[j], record kept.
+  auto contact = [=](std::size_t i, std::uint32_t q) {
+    const std::uint32_t j = nbr[q];
+    const Vec3 d = x[i] - x[j] + shifts[code[q]];
+    const double ri = rad[i], rj = rad[j];
+    const double cut = ri + rj;
+    touch[q] = 1;
+    const double dist = std::sqrt(norm2(d));
+    const Vec3 nrm = d * (1.0 / dist);
+    const double delta = cut - dist;
+    const Vec3 vrel = v[i] - v[j] - cross(ri * w[i] + rj * w[j], nrm);
+    const double mi = mass[i], mj = mass[j];
+    // R* = ri rj/(ri + rj), m* = mi mj/(mi + mj) from one reciprocal
+    const double m_sum = mi + mj;
+    const double inv = 1.0 / (cut * m_sum);
+    const double r_star = ri * rj * m_sum * inv;
+    const double m_star = mi * mj * cut * inv;
+    const ContactForce cf = hertz_mindlin(pc, nrm, delta, vrel, r_star, m_star, dt, pd[q].xi);
+    const Vec3 c = cross(nrm, cf.ft);
+    pd[q].ft = cf.ft;
+    pd[q].fn = cf.fn;
+    force[i] += cf.force;
+    torque[i] -= ri * c;
+    force[j] -= cf.force;
+    torque[j] -= rj * c;
+  };
+  // The contacts of a range of pairs, found first (a cheap, branchy pass) and then evaluated
+  // in list order (a branch-free stream for the kernel); hits go to the part of the scratch
+  // buffers that belongs to the pairs' own index range, so slabs never share it.
+  std::uint32_t* hit_q = hit_q_.data();
+  std::uint32_t* hit_i = hit_i_.data();
+  auto pairs_of = [=](std::size_t i0, std::size_t i1, bool far_part) {
+    std::uint32_t h = start[i0], h0 = h;
+    for (std::size_t i = i0; i < i1; ++i) {
+      const std::uint32_t q0 = far_part ? near_end[i] : start[i];
+      const std::uint32_t q1 = far_part ? start[i + 1] : near_end[i];
+      for (std::uint32_t q = q0; q < q1; ++q) {
+        if (touching(i, q)) {
+          hit_q[h] = q;
+          hit_i[h] = static_cast<std::uint32_t>(i);
+          ++h;
+        }
+      }
+    }
+    for (std::uint32_t k = h0; k < h; ++k) contact(hit_i[k], hit_q[k]);
+  };
+
+  // Walls, body and external forces, second half-kick of grain i (its pair forces complete).
+  const auto ws = static_cast<std::size_t>(p.wall_slots);
+  const double half = 0.5 * dt;
+  const double rho_f = engine_.fluid_density;
+  const Vec3 g = engine_.gravity;
+  const geometry::PipePath* pipe = pipe_ ? &*pipe_ : nullptr;
+  const geometry::Plane* planes = planes_.data();
+  const std::size_t n_planes = planes_.size();
+  auto finish = [&, x, v, w, rad, mass, force, torque](std::size_t i) {
+    Vec3 f = force[i], t = torque[i];
+    const double ri = rad[i];
+    if (ws > 0) {
+      const Vec3 xi = x[i], vi = v[i], wi = w[i];
+      const double mi = mass[i];
+      // One wall contact: n from the wall to the grain, overlap delta, slot s.
+      auto wall_contact = [&](std::size_t s, const Vec3& nrm, double delta) {
+        const std::size_t slot = i * ws + s;
+        if (delta <= 0.0) {
+          if (wall_delta_[slot] != 0.0 || nonzero(p.wall_xi[slot])) {
+            p.wall_xi[slot] = Vec3{};
+            wall_f_[slot] = Vec3{};
+            wall_ft_[slot] = Vec3{};
+            wall_delta_[slot] = 0.0;
+          }
+          return;
+        }
+        const Vec3 vrel = vi - cross(ri * wi, nrm);
+        const ContactForce cf = hertz_mindlin(wc, nrm, delta, vrel, ri, mi, dt, p.wall_xi[slot]);
+        f += cf.force;
+        t -= ri * cross(nrm, cf.ft);
+        wall_f_[slot] = cf.force;
+        wall_ft_[slot] = cf.ft;
+        wall_n_[slot] = nrm;
+        wall_delta_[slot] = delta;
+      };
+      std::size_t s = 0;
+      if (pipe) {
+        if (near_wall_[i * ws]) {
+          const geometry::WallQuery wq = pipe->query(xi, p.wall_hint[i]);
+          p.wall_hint[i] = wq.center.segment;
+          wall_contact(0, -wq.normal, ri + wq.signed_distance);
+        }
+        s = 1;
+      }
+      for (std::size_t k = 0; k < n_planes; ++k, ++s) {
+        if (!near_wall_[i * ws + s]) continue;
+        const geometry::Plane& pl = planes[k];
+        wall_contact(s, pl.normal, ri - dot(xi - pl.point, pl.normal));
+      }
+    }
+    const double volume = (4.0 / 3.0) * kPi * ri * ri * ri;
+    f += (mass[i] - rho_f * volume) * g;
+    f += p.external_force[i];
+    t += p.external_torque[i];
+    force[i] = f;
+    torque[i] = t;
+    p.v[i] += (half * p.inv_mass[i]) * f;
+    p.omega[i] += (half * p.inv_inertia[i]) * t;
+  };
+
+  // Pair forces by slabs (neighbor_list.hpp): even slabs, then odd slabs, each slab serially
+  // (force/torque were zeroed by the drift loop of step()). The order of every sum is fixed by
+  // the list alone, whatever the number of threads. Slab k receives pair forces from slabs k - 1
+  // and k only, so once odd slab k is done, slabs k and k + 1 are complete and are finished in
+  // the same task (slab 0 by task 0). With far pairs (periodic slow axis) they come first.
+  const std::uint32_t* slab = nl.slab_start.data();
+  const std::size_t n_slabs = nl.slab_count();
+  const bool far = nl.has_far_pairs();
+  auto slab_pairs = [&](std::size_t k) { pairs_of(slab[k], slab[k + 1], false); };
+  auto slab_finish = [&](std::size_t k) {
+    for (std::size_t i = slab[k]; i < slab[k + 1]; ++i) finish(i);
+  };
+  const std::size_t n_even = (n_slabs + 1) / 2, n_odd = n_slabs / 2;
+#pragma omp parallel for schedule(dynamic, 1) if (n >= kParallelMin)
+  for (std::size_t m = 0; m < n_even; ++m) slab_pairs(2 * m);
+#pragma omp parallel for schedule(dynamic, 1) if (n >= kParallelMin)
+  for (std::size_t m = 0; m <= n_odd; ++m) {
+    if (m > 0) slab_pairs(2 * m - 1);
+    if (far) continue;
+    if (m == 0) {
+      if (n_slabs > 0) slab_finish(0);
+    } else {
+      slab_finish(2 * m - 1);
+      if (2 * m < n_slabs) slab_finish(2 * m);
+    }
+  }
+  if (far) {
+    // Far pairs (across a periodic slow axis), serially in list order, then every grain.
+    pairs_of(0, n, true);
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
+    for (std::size_t i = 0; i < n; ++i) finish(i);
+  }
+}
+
+std::size_t DemSystem::remove_where(const std::vector<unsigned char>& remove) {
+  std::size_t count = 0;
+  for (unsigned char r : remove) count += r ? 1 : 0;
+  if (count == 0) return 0;
+  detach_history();
+  keep_.resize(remove.size());
+  for (std::size_t i = 0; i < remove.size(); ++i) keep_[i] = remove[i] ? 0 : 1;
+  p_.compact(keep_);
+  ++layout_version_;
+  return count;
+}
+
+std::size_t DemSystem::remove_exited(std::vector<ExitRecord>& out) {
+  if (!pipe_) return 0;
+  const geometry::Plane in = pipe_->inlet(), outp = pipe_->outlet();
+  const std::size_t n = p_.size();
+  remove_mask_.assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 x = p_.x[i];
+    const bool past_outlet = dot(x - outp.point, outp.normal) > 0.0;
+    const bool before_inlet = dot(x - in.point, in.normal) < 0.0;
+    if (!past_outlet && !before_inlet) continue;
+    remove_mask_[i] = 1;
+    ExitRecord r;
+    r.id = p_.id[i];
+    r.time = time_;
+    r.x = x;
+    r.v = p_.v[i];
+    r.end = past_outlet ? PipeEnd::outlet : PipeEnd::inlet;
+    r.insertion_time = p_.insertion_time[i];
+    r.quadrant = p_.quadrant[i];
+    out.push_back(r);
+  }
+  return remove_where(remove_mask_);
+}
+
+std::size_t DemSystem::remove_ids(const std::vector<std::uint64_t>& ids) {
+  std::vector<std::uint64_t> sorted(ids);
+  std::sort(sorted.begin(), sorted.end());
+  const std::size_t n = p_.size();
+  remove_mask_.assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    remove_mask_[i] = std::binary_search(sorted.begin(), sorted.end(), p_.id[i]) ? 1 : 0;
+  }
+  return remove_where(remove_mask_);
+}
+
+void DemSystem::contacts(std::vector<ContactInfo>& out) const {
+  out.clear();
+  const Particles& p = p_;
+  if (list_valid_) {
+    const NeighborList& nl = *list_;
+    for (std::size_t i = 0; i < nl.grain_count(); ++i) {
+      for (std::uint32_t q = nl.start[i]; q < nl.start[i + 1]; ++q) {
+        const std::uint32_t j = nl.nbr[q];
+        const Vec3 d = p.x[i] - p.x[j] + nl.shifts[nl.shift[q]];
+        const double cut = p.radius[i] + p.radius[j];
+        const double d2 = norm2(d);
+        if (d2 >= cut * cut) continue;
+        const double dist = std::sqrt(d2);
+        ContactInfo c;
+        c.kind = ContactKind::grain_grain;
+        c.i = i;
+        c.j = j;
+        c.normal = d * (1.0 / dist);
+        c.overlap = cut - dist;
+        c.point = p.x[i] - (p.radius[i] - 0.5 * c.overlap) * c.normal;
+        c.tangential_force = pair_[q].ft;
+        c.normal_force = pair_[q].fn * c.normal;
+        out.push_back(c);
+      }
+    }
+  }
+  const auto ws = static_cast<std::size_t>(p.wall_slots);
+  for (std::size_t i = 0; i < wall_delta_.size() / std::max<std::size_t>(ws, 1); ++i) {
+    for (std::size_t s = 0; s < ws; ++s) {
+      const std::size_t slot = i * ws + s;
+      if (!(wall_delta_[slot] > 0.0)) continue;
+      ContactInfo c;
+      const bool is_pipe = pipe_ && s == 0;
+      c.kind = is_pipe ? ContactKind::pipe_wall : ContactKind::plane_wall;
+      c.i = i;
+      c.j = is_pipe ? 0 : s - (pipe_ ? 1 : 0);
+      c.normal = wall_n_[slot];
+      c.overlap = wall_delta_[slot];
+      c.point = p.x[i] - (p.radius[i] - c.overlap) * c.normal;
+      c.tangential_force = wall_ft_[slot];
+      c.normal_force = wall_f_[slot] - wall_ft_[slot];
+      out.push_back(c);
+    }
+  }
+}
+
+ContactCounts DemSystem::contact_counts() const {
+  ContactCounts cc;
+  const Particles& p = p_;
+  if (list_valid_) {
+    const NeighborList& nl = *list_;
+    for (std::size_t i = 0; i < nl.grain_count(); ++i) {
+      for (std::uint32_t q = nl.start[i]; q < nl.start[i + 1]; ++q) {
+        const std::uint32_t j = nl.nbr[q];
+        const Vec3 d = p.x[i] - p.x[j] + nl.shifts[nl.shift[q]];
+        const double cut = p.radius[i] + p.radius[j];
+        if (norm2(d) < cut * cut) ++cc.grain_grain;
+      }
+    }
+  }
+  for (double dl : wall_delta_) cc.grain_wall += dl > 0.0 ? 1 : 0;
+  return cc;
+}
+
+double DemSystem::kinetic_energy() const {
+  double e = 0.0;
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    e += 0.5 * p_.mass[i] * norm2(p_.v[i]) + 0.5 * norm2(p_.omega[i]) / p_.inv_inertia[i];
+  }
+  return e;
+}
+
+DemState DemSystem::state() const {
+  DemState s;
+  s.time = time_;
+  s.step_count = step_count_;
+  s.next_id = next_id_;
+  s.particles = p_;
+  s.neighbours_valid = list_valid_;
+  if (list_valid_) {
+    const NeighborList& nl = *list_;
+    for (std::size_t i = 0; i < nl.grain_count(); ++i) {
+      for (std::uint32_t q = nl.start[i]; q < nl.start[i + 1]; ++q) {
+        if (!nonzero(pair_[q].xi)) continue;
+        const std::uint64_t a = p_.id[i], b = p_.id[nl.nbr[q]];
+        s.pairs.push_back(a < b ? PairHistory{a, b, pair_[q].xi} : PairHistory{b, a, -pair_[q].xi});
+      }
+    }
+  } else {
+    s.pairs = pending_;
+  }
+  return s;
+}
+
+void DemSystem::set_state(const DemState& s) {
+  if (s.particles.wall_slots != p_.wall_slots) {
+    throw Error("DemSystem::set_state: the state has " + std::to_string(s.particles.wall_slots) +
+                " wall slots per grain, this system " + std::to_string(p_.wall_slots) +
+                " (different walls)");
+  }
+  time_ = s.time;
+  step_count_ = s.step_count;
+  next_id_ = s.next_id;
+  p_ = s.particles;
+  pending_ = s.pairs;
+  list_valid_ = false;
+  ++layout_version_;
+  wall_f_.assign(p_.size() * static_cast<std::size_t>(p_.wall_slots), Vec3{});
+  wall_ft_ = wall_f_;
+  wall_n_ = wall_f_;
+  wall_delta_.assign(wall_f_.size(), 0.0);
+  if (s.neighbours_valid) build_from_reference();
+}
+
+}  // namespace ibdem::dem
