@@ -36,4 +36,10 @@ if(TARGET ibdem)
   add_test(NAME Restart.KilledRunRestartsBitIdentical
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/restart/kill_and_restart.sh $<TARGET_FILE:ibdem>)
   set_tests_properties(Restart.KilledRunRestartsBitIdentical PROPERTIES LABELS regression TIMEOUT 300)
+  add_test(NAME Outputs.RunFolderOpensInVtkReaders
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/outputs/run_folder_opens.sh $<TARGET_FILE:ibdem> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(Outputs.RunFolderOpensInVtkReaders PROPERTIES LABELS regression TIMEOUT 300)
+  add_test(NAME Cli.BadInputStopsCleanlyAndLosesNothing
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/cli/cli_errors.sh $<TARGET_FILE:ibdem> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(Cli.BadInputStopsCleanlyAndLosesNothing PROPERTIES LABELS regression TIMEOUT 300)
 endif()
