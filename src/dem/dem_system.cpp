@@ -2,6 +2,8 @@
 // removal and state access (algorithm in dem_system.hpp).
 #include "dem/dem_system.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -112,13 +114,13 @@ void DemSystem::detach_history() {
   const std::size_t n = nl.grain_count();
   for (std::size_t i = 0; i < n; ++i) {
     for (std::uint32_t p = nl.start[i]; p < nl.start[i + 1]; ++p) {
-      if (!nonzero(pair_[p].xi)) continue;
+      if (!nonzero(pair_xi_[p])) continue;
       const std::uint64_t a = p_.id[i], b = p_.id[nl.nbr[p]];
       // The spring is i's displacement relative to j; swapping the roles flips its sign.
       if (a < b) {
-        pending_.push_back({a, b, pair_[p].xi});
+        pending_.push_back({a, b, pair_xi_[p]});
       } else {
-        pending_.push_back({b, a, -pair_[p].xi});
+        pending_.push_back({b, a, -pair_xi_[p]});
       }
     }
   }
@@ -161,9 +163,8 @@ void DemSystem::build_from_reference() {
 
   const std::size_t n = p_.size();
   const std::size_t n_pairs = nl.pair_count();
-  pair_.assign(n_pairs, PairData{});
-  hit_q_.resize(n_pairs);
-  hit_i_.resize(n_pairs);
+  pair_xi_.assign(n_pairs, Vec3{});
+  pair_rec_.assign(n_pairs, PairRecord{});
   pair_touch_.assign(n_pairs, 0);
 
   // Attach the springs by id: sorted (id, index) table, binary search.
@@ -184,7 +185,7 @@ void DemSystem::build_from_reference() {
     const Vec3 xi = ia < ib ? h.xi : -h.xi;
     for (std::uint32_t p = nl.start[i]; p < nl.start[i + 1]; ++p) {
       if (nl.nbr[p] == j) {
-        pair_[p].xi = xi;
+        pair_xi_[p] = xi;
         pair_touch_[p] = 1;  // so that the spring is reset if the contact has opened
         break;
       }
@@ -260,7 +261,8 @@ void DemSystem::compute_forces(double dt) {
   const std::uint32_t* nbr = nl.nbr.data();
   const std::uint8_t* code = nl.shift.data();
   const Vec3* shifts = nl.shifts.data();
-  PairData* pd = pair_.data();
+  Vec3* pxi = pair_xi_.data();
+  PairRecord* rec = pair_rec_.data();
   unsigned char* touch = pair_touch_.data();
   Vec3* force = p.force.data();
   Vec3* torque = p.torque.data();
@@ -270,63 +272,42 @@ void DemSystem::compute_forces(double dt) {
   const double* rad = p.radius.data();
   const double* mass = p.mass.data();
 
-  // Pair q of grain i: is it in contact? (An opened contact loses its spring here.)
-  auto touching = [=](std::size_t i, std::uint32_t q) {
-    const std::uint32_t j = nbr[q];
-    const Vec3 d = x[i] - x[j] + shifts[code[q]];
-    const double cut = rad[i] + rad[j];
-    if (norm2(d) < cut * cut) return true;
-    if (touch[q]) {
-      touch[q] = 0;
-      pd[q] = PairData{};
-    }
-    return false;
-  };
-  // Contact q of grain i: force on i added to force[i], reaction to force[j], record kept.
-  auto contact = [=](std::size_t i, std::uint32_t q) {
+  // One pair q of grain i: force on i into (f, t), reaction scattered into j, record kept.
+  auto pair = [=](std::size_t i, std::uint32_t q, Vec3& f, Vec3& t) {
     const std::uint32_t j = nbr[q];
     const Vec3 d = x[i] - x[j] + shifts[code[q]];
     const double ri = rad[i], rj = rad[j];
     const double cut = ri + rj;
+    const double d2 = norm2(d);
+    if (d2 >= cut * cut) {
+      if (touch[q]) {  // the contact opened: reset its spring
+        touch[q] = 0;
+        pxi[q] = Vec3{};
+        rec[q] = PairRecord{};
+      }
+      return;
+    }
     touch[q] = 1;
-    const double dist = std::sqrt(norm2(d));
+    const double dist = std::sqrt(d2);
     const Vec3 nrm = d * (1.0 / dist);
     const double delta = cut - dist;
-    const Vec3 vrel = v[i] - v[j] - cross(ri * w[i] + rj * w[j], nrm);
+    // Contact point at r - delta/2 from each centre, as LIGGGHTS (surface_model_default.h):
+    // it enters the rotational slip velocity and the torque arms (dem/contact/hertz_mindlin.hpp).
+    const double ci = contact_radius(ri, delta), cj = contact_radius(rj, delta);
+    const Vec3 vrel = v[i] - v[j] - cross(ci * w[i] + cj * w[j], nrm);
     const double mi = mass[i], mj = mass[j];
     // R* = ri rj/(ri + rj), m* = mi mj/(mi + mj) from one reciprocal
     const double m_sum = mi + mj;
     const double inv = 1.0 / (cut * m_sum);
     const double r_star = ri * rj * m_sum * inv;
     const double m_star = mi * mj * cut * inv;
-    const ContactForce cf = hertz_mindlin(pc, nrm, delta, vrel, r_star, m_star, dt, pd[q].xi);
+    const ContactForce cf = hertz_mindlin(pc, nrm, delta, vrel, r_star, m_star, dt, pxi[q]);
     const Vec3 c = cross(nrm, cf.ft);
-    pd[q].ft = cf.ft;
-    pd[q].fn = cf.fn;
-    force[i] += cf.force;
-    torque[i] -= ri * c;
+    rec[q] = PairRecord{cf.ft, cf.fn};
+    f += cf.force;
+    t -= ci * c;
     force[j] -= cf.force;
-    torque[j] -= rj * c;
-  };
-  // The contacts of a range of pairs, found first (a cheap, branchy pass) and then evaluated
-  // in list order (a branch-free stream for the kernel); hits go to the part of the scratch
-  // buffers that belongs to the pairs' own index range, so slabs never share it.
-  std::uint32_t* hit_q = hit_q_.data();
-  std::uint32_t* hit_i = hit_i_.data();
-  auto pairs_of = [=](std::size_t i0, std::size_t i1, bool far_part) {
-    std::uint32_t h = start[i0], h0 = h;
-    for (std::size_t i = i0; i < i1; ++i) {
-      const std::uint32_t q0 = far_part ? near_end[i] : start[i];
-      const std::uint32_t q1 = far_part ? start[i + 1] : near_end[i];
-      for (std::uint32_t q = q0; q < q1; ++q) {
-        if (touching(i, q)) {
-          hit_q[h] = q;
-          hit_i[h] = static_cast<std::uint32_t>(i);
-          ++h;
-        }
-      }
-    }
-    for (std::uint32_t k = h0; k < h; ++k) contact(hit_i[k], hit_q[k]);
+    torque[j] -= cj * c;
   };
 
   // Walls, body and external forces, second half-kick of grain i (its pair forces complete).
@@ -355,10 +336,11 @@ void DemSystem::compute_forces(double dt) {
           }
           return;
         }
-        const Vec3 vrel = vi - cross(ri * wi, nrm);
+        const double ci = contact_radius(ri, delta);  // LIGGGHTS: r - delta/2, walls too
+        const Vec3 vrel = vi - cross(ci * wi, nrm);
         const ContactForce cf = hertz_mindlin(wc, nrm, delta, vrel, ri, mi, dt, p.wall_xi[slot]);
         f += cf.force;
-        t -= ri * cross(nrm, cf.ft);
+        t -= ci * cross(nrm, cf.ft);
         wall_f_[slot] = cf.force;
         wall_ft_[slot] = cf.ft;
         wall_n_[slot] = nrm;
@@ -393,33 +375,56 @@ void DemSystem::compute_forces(double dt) {
   // (force/torque were zeroed by the drift loop of step()). The order of every sum is fixed by
   // the list alone, whatever the number of threads. Slab k receives pair forces from slabs k - 1
   // and k only, so once odd slab k is done, slabs k and k + 1 are complete and are finished in
-  // the same task (slab 0 by task 0). With far pairs (periodic slow axis) they come first.
+  // the same task (slab 0 by task 0), except the slabs holding far pairs (across a periodic slow
+  // axis), finished after the serial far pass.
   const std::uint32_t* slab = nl.slab_start.data();
   const std::size_t n_slabs = nl.slab_count();
   const bool far = nl.has_far_pairs();
-  auto slab_pairs = [&](std::size_t k) { pairs_of(slab[k], slab[k + 1], false); };
+  auto slab_pairs = [&](std::size_t k) {
+    for (std::size_t i = slab[k]; i < slab[k + 1]; ++i) {
+      Vec3 f = force[i], t = torque[i];
+      for (std::uint32_t q = start[i]; q < near_end[i]; ++q) pair(i, q, f, t);
+      force[i] = f;
+      torque[i] = t;
+    }
+  };
   auto slab_finish = [&](std::size_t k) {
     for (std::size_t i = slab[k]; i < slab[k + 1]; ++i) finish(i);
   };
   const std::size_t n_even = (n_slabs + 1) / 2, n_odd = n_slabs / 2;
-#pragma omp parallel for schedule(dynamic, 1) if (n >= kParallelMin)
+  // Runs of consecutive slabs per task: two threads on neighbouring thin slabs would share cache
+  // lines of the force arrays on every write (false sharing), so tasks are ~1/4 of a thread's
+  // share (schedule and thread count do not change the results).
+  const int chunk = static_cast<int>(
+      std::max<std::size_t>(1, n_even / (4 * static_cast<std::size_t>(omp_get_max_threads()))));
+#pragma omp parallel for schedule(dynamic, chunk) if (n >= kParallelMin)
   for (std::size_t m = 0; m < n_even; ++m) slab_pairs(2 * m);
-#pragma omp parallel for schedule(dynamic, 1) if (n >= kParallelMin)
+  const unsigned char* slab_far = nl.slab_has_far.data();
+  auto slab_finish_near = [&](std::size_t k) {
+    if (!slab_far[k]) slab_finish(k);
+  };
+#pragma omp parallel for schedule(dynamic, chunk) if (n >= kParallelMin)
   for (std::size_t m = 0; m <= n_odd; ++m) {
     if (m > 0) slab_pairs(2 * m - 1);
-    if (far) continue;
     if (m == 0) {
-      if (n_slabs > 0) slab_finish(0);
+      if (n_slabs > 0) slab_finish_near(0);
     } else {
-      slab_finish(2 * m - 1);
-      if (2 * m < n_slabs) slab_finish(2 * m);
+      slab_finish_near(2 * m - 1);
+      if (2 * m < n_slabs) slab_finish_near(2 * m);
     }
   }
   if (far) {
-    // Far pairs (across a periodic slow axis), serially in list order, then every grain.
-    pairs_of(0, n, true);
-#pragma omp parallel for schedule(static) if (n >= kParallelMin)
-    for (std::size_t i = 0; i < n; ++i) finish(i);
+    // Far pairs (across a periodic slow axis), serially in list order, then the slabs they touch.
+    for (std::size_t i = 0; i < n; ++i) {
+      if (near_end[i] == start[i + 1]) continue;
+      Vec3 f = force[i], t = torque[i];
+      for (std::uint32_t q = near_end[i]; q < start[i + 1]; ++q) pair(i, q, f, t);
+      force[i] = f;
+      torque[i] = t;
+    }
+    for (std::size_t k = 0; k < n_slabs; ++k) {
+      if (slab_far[k]) slab_finish(k);
+    }
   }
 }
 
@@ -490,8 +495,8 @@ void DemSystem::contacts(std::vector<ContactInfo>& out) const {
         c.normal = d * (1.0 / dist);
         c.overlap = cut - dist;
         c.point = p.x[i] - (p.radius[i] - 0.5 * c.overlap) * c.normal;
-        c.tangential_force = pair_[q].ft;
-        c.normal_force = pair_[q].fn * c.normal;
+        c.tangential_force = pair_rec_[q].ft;
+        c.normal_force = pair_rec_[q].fn * c.normal;
         out.push_back(c);
       }
     }
@@ -553,9 +558,9 @@ DemState DemSystem::state() const {
     const NeighborList& nl = *list_;
     for (std::size_t i = 0; i < nl.grain_count(); ++i) {
       for (std::uint32_t q = nl.start[i]; q < nl.start[i + 1]; ++q) {
-        if (!nonzero(pair_[q].xi)) continue;
+        if (!nonzero(pair_xi_[q])) continue;
         const std::uint64_t a = p_.id[i], b = p_.id[nl.nbr[q]];
-        s.pairs.push_back(a < b ? PairHistory{a, b, pair_[q].xi} : PairHistory{b, a, -pair_[q].xi});
+        s.pairs.push_back(a < b ? PairHistory{a, b, pair_xi_[q]} : PairHistory{b, a, -pair_xi_[q]});
       }
     }
   } else {

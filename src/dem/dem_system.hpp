@@ -212,12 +212,12 @@ class DemSystem {
   // Neighbour list and the per-pair data laid alongside it (see dem_system.cpp).
   std::unique_ptr<NeighborList> list_;
   bool list_valid_ = false;
-  struct PairData {
-    Vec3 xi;          // tangential spring (history)
+  std::vector<Vec3> pair_xi_;  // tangential spring (history) of each listed pair
+  struct PairRecord {
     Vec3 ft;          // tangential force on i of the last evaluation
     double fn = 0.0;  // signed normal force of the last evaluation
   };
-  std::vector<PairData> pair_;             // one per listed pair
+  std::vector<PairRecord> pair_rec_;
   std::vector<unsigned char> pair_touch_;  // pair in contact at the last evaluation
   std::vector<unsigned char> near_wall_;   // per grain and wall slot: may touch before next build
   std::vector<Vec3> wall_f_, wall_ft_;     // last wall force and its tangential part per slot
@@ -228,7 +228,6 @@ class DemSystem {
   std::vector<std::size_t> order_;
   std::vector<std::pair<std::uint64_t, std::uint32_t>> id_index_;
   std::vector<unsigned char> keep_, remove_mask_;
-  std::vector<std::uint32_t> hit_q_, hit_i_;  // contacts found in the pair loop
 };
 
 }  // namespace ibdem::dem

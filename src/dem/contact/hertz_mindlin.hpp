@@ -62,6 +62,10 @@ struct PairCoefficients {
   double mu = 0.0;      // friction coefficient of the pair
   TangentialCap cap = TangentialCap::liggghts;
   bool limit_force = false;  // clip Fn at zero (LIGGGHTS `limitForce on`)
+  // Derived by combine() so the kernel takes no square root of constants per contact:
+  // gn = damp_n sqrt(m* sqrt(R* dn)), gt = damp_t sqrt(m* sqrt(R* dn)).
+  double damp_n = 0.0;  // -2 sqrt(5/6) beta sqrt(2 E*)
+  double damp_t = 0.0;  // -2 sqrt(5/6) beta sqrt(8 G*)
 };
 
 /// Combine two materials. A rigid wall is a Material with youngs_modulus = +infinity.
@@ -89,6 +93,9 @@ inline PairCoefficients combine(const Material& a, const Material& b,
   c.mu = std::min(a.friction, b.friction);
   c.cap = cap;
   c.limit_force = limit_force;
+  constexpr double k56 = 1.8257418583505538;  // 2 sqrt(5/6)
+  c.damp_n = -k56 * c.beta * std::sqrt(2.0 * c.e_star);
+  c.damp_t = -k56 * c.beta * std::sqrt(8.0 * c.g_star);
   return c;
 }
 
@@ -125,7 +132,6 @@ constexpr Vec3 contact_torque(double c, const Vec3& n, const Vec3& ft) { return 
 inline ContactForce hertz_mindlin(const PairCoefficients& c, const Vec3& n, double delta_n,
                                   const Vec3& v_rel, double r_star, double m_star, double dt,
                                   Vec3& xi) {
-  constexpr double k56 = 1.8257418583505538;  // 2 sqrt(5/6)
   const double vn = dot(v_rel, n);
   const Vec3 vt = v_rel - vn * n;
 
@@ -133,8 +139,8 @@ inline ContactForce hertz_mindlin(const PairCoefficients& c, const Vec3& n, doub
   const double sqrt_mq = std::sqrt(m_star * q);  // sqrt(m* sqrt(R* dn))
   const double kn = (4.0 / 3.0) * c.e_star * q;
   const double kt = 8.0 * c.g_star * q;
-  const double gn = -k56 * c.beta * std::sqrt(2.0 * c.e_star) * sqrt_mq;
-  const double gt = -k56 * c.beta * std::sqrt(8.0 * c.g_star) * sqrt_mq;
+  const double gn = c.damp_n * sqrt_mq;
+  const double gt = c.damp_t * sqrt_mq;
 
   ContactForce out;
   double fn = kn * delta_n - gn * vn;

@@ -60,11 +60,15 @@ void NeighborList::setup_grid(const std::vector<Vec3>& x, const std::vector<doub
     n_[a_big] = std::max(1, n_[a_big] / 2);
     inv_cs_[a_big] = n_[a_big] > 1 ? n_[a_big] / extent : 1.0 / std::max(extent, cutoff_);
   }
-  // Number the cells with the axis of most cells slowest (ties: z, then y, then x).
-  slow_ = 2;
-  for (int a : {1, 0}) {
-    if (n_[a] > n_[slow_]) slow_ = a;
+  // Number the cells with the axis of most cells slowest (ties: z, then y, then x), preferring
+  // an open axis unless it has under half the cells of a periodic one: pairs across a periodic
+  // slow axis are "far" and take a serial pass.
+  int best_any = 2, best_open = -1;
+  for (int a : {2, 1, 0}) {
+    if (n_[a] > n_[best_any]) best_any = a;
+    if (!periodic_[a] && (best_open < 0 || n_[a] > n_[best_open])) best_open = a;
   }
+  slow_ = best_open >= 0 && 2 * n_[best_open] >= n_[best_any] ? best_open : best_any;
   fast_ = slow_ == 0 ? 1 : 0;
   mid_ = 3 - slow_ - fast_;
   for (int sz = -1; sz <= 1; ++sz) {
@@ -136,6 +140,7 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
   start.resize(n + 1);
   near_end.resize(n);
   has_far_ = false;
+  slab_has_far.assign(n_[slow_], 0);
   nbr.clear();
   shift.clear();
   for (std::size_t i = 0; i < n; ++i) {
@@ -185,6 +190,8 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
               } else {
                 far_nbr_.push_back(j);
                 far_shift_.push_back(static_cast<std::uint8_t>(code));
+                slab_has_far[slab_i] = 1;
+                slab_has_far[cj[slow_]] = 1;
               }
             }
           }

@@ -39,6 +39,7 @@ class NeighborList {
   std::vector<std::uint32_t> start, near_end, nbr;
   // Grains of slab k: [slab_start[k], slab_start[k+1]).
   std::vector<std::uint32_t> slab_start;
+  std::vector<unsigned char> slab_has_far;  // slab k holds one end of a far pair
   std::size_t slab_count() const { return slab_start.empty() ? 0 : slab_start.size() - 1; }
   bool has_far_pairs() const { return has_far_; }
   std::vector<std::uint8_t> shift;

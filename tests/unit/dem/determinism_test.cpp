@@ -46,6 +46,20 @@ TEST(DemDeterminism, OneAndTwoThreadsAreBitIdentical) {
   expect_identical(a, b);
 }
 
+TEST(DemDeterminism, OneAndTwoThreadsAreBitIdenticalWithFarPairs) {
+  // A long bed periodic in x only: the slow axis of the cell numbering is periodic, so the
+  // pairs across x = 0 take the serial far pass and their slabs are finished after it.
+  auto run = [](int threads) {
+    const int saved = omp_get_max_threads();
+    omp_set_num_threads(threads);
+    auto dem = lattice_bed(70, 3, 3, 5, 0.1, 0.2, false);
+    for (int s = 0; s < 250; ++s) dem->step(kDt);
+    omp_set_num_threads(saved);
+    return snapshot(*dem);
+  };
+  expect_identical(run(1), run(2));
+}
+
 TEST(DemRestart, StateRoundTripContinuesBitIdentically) {
   auto ref = lattice_bed(6, 6, 6, 9, 0.1, 0.05);
   for (int s = 0; s < 700; ++s) ref->step(kDt);

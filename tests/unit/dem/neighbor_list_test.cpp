@@ -179,3 +179,68 @@ TEST(DemSystem, ContactsMatchBruteForceOverlapsPeriodic) {
   EXPECT_TRUE(got == expect);
   EXPECT_EQ(dem.contact_counts().grain_grain, expect.size());
 }
+
+// A box periodic in x, long in x, open in y and z: the slow axis of the cell numbering is the
+// periodic one, so pairs across x = 0 are "far" pairs (serial pass). Same brute-force oracle.
+TEST(DemSystem, ContactsMatchBruteForceWithFarPairs) {
+  const double len = 0.12;
+  Rng rng(31);
+  PeriodicBox box{{0, 0, 0}, {len, 0.02, 0.02}, {true, false, false}};
+  EngineConfig eng;
+  eng.gravity = {0, 0, 0};
+  DemSystem dem(ParticleConfig{}, Material{}, ContactConfig{}, eng, std::nullopt, {}, box);
+  Packing pk;
+  for (int i = 0; i < 400; ++i) {
+    GrainInit g;
+    g.x = {rng.uniform(0, len), rng.uniform(0, 0.02), rng.uniform(0, 0.02)};
+    g.radius = rng.uniform(0.0025, 0.0035);
+    dem.add_grain(g);
+  }
+  dem.step(1e-9);
+  const Particles& p = dem.particles();
+  Packing now{p.x, p.radius};
+  PairSet expect = brute_force(now, 0.0, len, box.periodic);
+  std::size_t across = 0;
+  for (const auto& [i, j] : expect) across += std::abs(now.x[i].x - now.x[j].x) > 0.5 * len;
+  PairSet got;
+  for (const ContactInfo& c : dem.contacts()) {
+    got.insert({std::min(c.i, c.j), std::max(c.i, c.j)});
+  }
+  EXPECT_GT(across, 0u);
+  EXPECT_TRUE(got == expect);
+}
+
+// Pair forces are equal and opposite, so in a box periodic on all axes (no walls, no gravity)
+// the total momentum is conserved to round-off, whatever path (near or far pairs, fused or
+// separate finishing of slabs) each pair takes; a grain kicked twice or never breaks it at once.
+TEST(DemSystem, MomentumConservedInFullyPeriodicBox) {
+  const double len = 0.04;
+  Packing pk = random_packing(250, len, 0.0025, 0.0035, 41);
+  PeriodicBox box{{0, 0, 0}, {len, len, len}, {true, true, true}};
+  EngineConfig eng;
+  eng.gravity = {0, 0, 0};
+  DemSystem dem(ParticleConfig{}, Material{}, ContactConfig{}, eng, std::nullopt, {}, box);
+  Rng rng(42);
+  for (std::size_t i = 0; i < pk.x.size(); ++i) {
+    GrainInit g;
+    g.x = pk.x[i];
+    g.radius = pk.r[i];
+    g.v = {rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2)};
+    dem.add_grain(g);
+  }
+  auto momentum = [&] {
+    Vec3 m{};
+    double scale = 0.0;
+    const Particles& p = dem.particles();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      m += p.mass[i] * p.v[i];
+      scale += p.mass[i] * norm(p.v[i]);
+    }
+    return std::pair<Vec3, double>{m, scale};
+  };
+  const auto [m0, s0] = momentum();
+  for (int s = 0; s < 300; ++s) dem.step(2e-6);  // overlapping start: strong contacts
+  const auto [m1, s1] = momentum();
+  EXPECT_GT(s1, 0.1 * s0);  // things moved
+  EXPECT_LT(norm(m1 - m0), 1e-12 * s0);
+}
