@@ -1,0 +1,112 @@
+// Box ghosts: velocity and pressure ghost layers for each box-face kind (see box_ghosts.hpp).
+#include "fluid/boundary/box_ghosts.hpp"
+
+#include "grid/halo.hpp"
+
+namespace ibdem::fluid {
+
+using grid::BoxFaceKind;
+using grid::Layout;
+
+namespace {
+
+/// Apply `rule(base, step)` to every line along axis a: base is the index of slot 0 along a for
+/// the line, over the full extent (ghosts included) of the other two axes.
+template <class Rule>
+void for_lines(const Layout& L, int a, Rule rule) {
+  const int b = (a + 1) % 3, c = (a + 2) % 3;
+  const int g = L.ghost;
+#pragma omp parallel for collapse(2) schedule(static)
+  for (int ic = -g; ic < L.n[c] + g; ++ic)
+    for (int ib = -g; ib < L.n[b] + g; ++ib) {
+      int q[3];
+      q[a] = 0;
+      q[b] = ib;
+      q[c] = ic;
+      rule(L.index(q[0], q[1], q[2]));
+    }
+}
+
+}  // namespace
+
+void fill_velocity_ghosts(const grid::Grid& grid, grid::Field* u[3]) {
+  const Layout& L = grid.layout();
+  const int g = L.ghost;
+  for (int c = 0; c < 3; ++c) grid::fill_periodic_halo(grid, *u[c]);
+  for (int a = 0; a < 3; ++a) {
+    if (grid.periodic(a)) continue;
+    const std::ptrdiff_t s = L.stride[a];
+    const int n = L.n[a];
+    for (int c = 0; c < 3; ++c) {
+      double* q = u[c]->data();
+      const bool normal = c == a;
+      for (int side = 0; side < 2; ++side) {
+        const BoxFaceKind kind = grid.face(a, side);
+        for_lines(L, a, [&](std::ptrdiff_t base) {
+          if (side == 0) {
+            // low side: face slot 0 is on the box face for the normal component
+            for (int m = 1; m <= g; ++m) {
+              double v;
+              if (normal) {
+                if (kind == BoxFaceKind::kWall) {
+                  q[base] = 0.0;
+                  v = -q[base + m * s];
+                } else {
+                  v = q[base];  // inflow / outflow: even beyond the face value
+                }
+              } else {
+                v = kind == BoxFaceKind::kOutflow ? q[base] : -q[base + (m - 1) * s];
+              }
+              q[base - m * s] = v;
+            }
+          } else {
+            for (int m = 1; m <= g; ++m) {
+              double v;
+              std::ptrdiff_t dst;
+              if (normal) {
+                // face slot n is on the box face; ghosts are n+1, ...
+                if (m == g) break;  // slots n+1 .. n+g-1
+                dst = base + (n + m) * s;
+                if (kind == BoxFaceKind::kWall) {
+                  q[base + n * s] = 0.0;
+                  v = -q[base + (n - m) * s];
+                } else {
+                  v = q[base + n * s];
+                }
+              } else {
+                dst = base + (n - 1 + m) * s;
+                v = kind == BoxFaceKind::kOutflow ? q[base + (n - 1) * s] : -q[base + (n - m) * s];
+              }
+              q[dst] = v;
+            }
+          }
+        });
+      }
+    }
+  }
+}
+
+void fill_pressure_ghosts(const grid::Grid& grid, grid::Field& p) {
+  const Layout& L = grid.layout();
+  const int g = L.ghost;
+  grid::fill_periodic_halo(grid, p);
+  double* q = p.data();
+  for (int a = 0; a < 3; ++a) {
+    if (grid.periodic(a)) continue;
+    const std::ptrdiff_t s = L.stride[a];
+    const int n = L.n[a];
+    for (int side = 0; side < 2; ++side) {
+      const double sign = grid.face(a, side) == BoxFaceKind::kOutflow ? -1.0 : 1.0;
+      for_lines(L, a, [&](std::ptrdiff_t base) {
+        for (int m = 1; m <= g; ++m) {
+          if (side == 0)
+            q[base - m * s] = sign * q[base + (m - 1) * s];
+          else
+            q[base + (n - 1 + m) * s] = sign * q[base + (n - m) * s];
+        }
+      });
+    }
+  }
+}
+
+}  // namespace ibdem::fluid

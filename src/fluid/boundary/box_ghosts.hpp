@@ -1,0 +1,21 @@
+#pragma once
+// Box ghosts: the discrete condition each field gets in the ghost layers beyond each kind of box
+// face (after the periodic halo). One table for all solves (h = cell size; "odd" = reflected
+// with a sign change about the face, so the face value is 0; "even" = copied, zero gradient):
+//
+//   box face  | normal velocity                  | tangential velocity | pressure (and phi)
+//   ----------+----------------------------------+---------------------+--------------------
+//   periodic  | halo copy                        | halo copy           | halo copy
+//   wall      | 0 on the face, odd beyond        | odd (no slip)       | even (Neumann)
+//   inflow    | given on the face, even beyond   | odd (zero)          | even (Neumann)
+//   outflow   | unknown on the face, even beyond | even                | odd (p = 0 on face)
+#include "grid/field.hpp"
+
+namespace ibdem::fluid {
+
+/// Fill the ghost slots of the three MAC velocity components (periodic halo included).
+void fill_velocity_ghosts(const grid::Grid& grid, grid::Field* u[3]);
+/// Fill the ghost cells of a pressure-like cell field (periodic halo included).
+void fill_pressure_ghosts(const grid::Grid& grid, grid::Field& p);
+
+}  // namespace ibdem::fluid

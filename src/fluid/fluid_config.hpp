@@ -1,0 +1,49 @@
+#pragma once
+// FluidConfig: parameters of the single-phase fluid solver (one struct per case-file section,
+// SI units, defaults from the paper where it gives them: water, fixed step 1e-3 s).
+#include <utility>
+#include <vector>
+
+#include "core/vec3.hpp"
+#include "fluid/poisson/multigrid.hpp"
+
+namespace ibdem::fluid {
+
+/// Piecewise-linear schedule of the inlet speed: (time s, speed m/s) pairs in increasing time;
+/// constant before the first and after the last point. Empty: the constant `value`.
+struct InletSchedule {
+  double value = 0.0;                             // m/s, used when `points` is empty
+  std::vector<std::pair<double, double>> points;  // (t s, U m/s)
+  double at(double t) const;
+};
+
+/// How the step dt is chosen.
+enum class StepControl {
+  kFixed,        // dt = FluidConfig::dt every step (the paper's choice)
+  kCflAdaptive,  // dt = min(dt, cfl h / sum_c max|u_c|, diffusion_number h^2 / nu)
+};
+
+struct FluidConfig {
+  double density = 1000.0;    // rho, kg/m3
+  double viscosity = 1.0e-3;  // dynamic viscosity mu, Pa s
+  Vec3 body_acceleration{};   // volume force per unit mass (e.g. a driving pressure gradient
+                              // -dp/dx / rho), m/s2
+  double dt = 1.0e-3;         // time step (fixed), or its upper bound (adaptive), s
+  StepControl step_control = StepControl::kFixed;
+  double cfl = 0.3;                // Courant number target for kCflAdaptive
+  double diffusion_number = 0.08;  // nu dt / h^2 bound for kCflAdaptive (AB2 diffusion: < 1/12)
+
+  InletSchedule inlet;  // speed normal to every inflow box face, into the box, m/s
+  /// > 0: the inflow face speed is scaled so that the volume flux equals speed * inlet_area
+  /// (e.g. pi D^2 / 4 for a pipe: the staircase of inlet faces then carries the exact flux), m2.
+  double inlet_area = 0.0;
+
+  double wall_theta_min = 0.05;  // smallest wall distance / h in the ghost-cell stencil
+
+  double poisson_rel_tol = 1e-8;  // ||b - A phi|| / ||b||
+  double poisson_abs_div = 0.0;   // also stop when the rms divergence left is below this, 1/s
+  int poisson_max_iter = 200;
+  MultigridOptions multigrid;
+};
+
+}  // namespace ibdem::fluid

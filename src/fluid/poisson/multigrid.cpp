@@ -1,0 +1,587 @@
+// Multigrid: levels, red-black Gauss-Seidel, transfers, V-cycle and MG-PCG (see multigrid.hpp).
+#include "fluid/poisson/multigrid.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+#include "grid/halo.hpp"
+
+namespace ibdem::fluid {
+
+using grid::CellState;
+using grid::FaceState;
+using grid::Index3;
+using grid::Layout;
+using grid::RowRun;
+
+namespace {
+
+constexpr auto kFluid = static_cast<std::int8_t>(CellState::kFluid);
+constexpr auto kOutflowGhost = static_cast<std::int8_t>(CellState::kOutflowGhost);
+
+/// Mark the ghost cells beyond inflow and outflow box faces (interior range of the other axes).
+void mark_box_ghosts(const grid::Grid& g, std::vector<std::int8_t>& cell) {
+  const Layout& L = g.layout();
+  const int gh = L.ghost;
+  for (int a = 0; a < 3; ++a)
+    for (int side = 0; side < 2; ++side) {
+      const auto kind = g.face(a, side);
+      if (kind != grid::BoxFaceKind::kInflow && kind != grid::BoxFaceKind::kOutflow) continue;
+      const auto st = static_cast<std::int8_t>(
+          kind == grid::BoxFaceKind::kInflow ? CellState::kInflowGhost : CellState::kOutflowGhost);
+      for (int k = -gh; k < L.n[2] + gh; ++k)
+        for (int j = -gh; j < L.n[1] + gh; ++j)
+          for (int i = -gh; i < L.n[0] + gh; ++i) {
+            const int q[3] = {i, j, k};
+            const bool beyond = side == 0 ? q[a] < 0 : q[a] >= L.n[a];
+            bool inside_others = true;
+            for (int b = 0; b < 3; ++b)
+              if (b != a && (q[b] < 0 || q[b] >= L.n[b])) inside_others = false;
+            if (beyond && inside_others) cell[L.index(i, j, k)] = st;
+          }
+    }
+}
+
+}  // namespace
+
+Multigrid::Multigrid(const grid::FluidMask& mask, const MultigridOptions& options)
+    : options_(options) {
+  build_level0(mask);
+  // Coarsen the axes of smallest spacing (all of them when the grid is isotropic); stop when one
+  // of those cannot be halved (odd count, or a single cell), so the levels stay near-isotropic.
+  while (static_cast<int>(levels_.size()) < options_.max_levels) {
+    const grid::Grid& g = levels_.back().grid;
+    const Spacing& hs = spacing_.back();
+    const double hmin = std::min({hs[0], hs[1], hs[2]});
+    std::array<int, 3> factor{1, 1, 1};
+    bool ok = true;
+    for (int a = 0; a < 3; ++a) {
+      if (hs[a] > 1.01 * hmin) continue;
+      if (g.n(a) % 2 != 0 || g.n(a) < 2) ok = false;
+      factor[a] = 2;
+    }
+    if (!ok || levels_.back().runs.size() < 2) break;
+    Level coarse;
+    build_coarse(levels_.back(), factor, coarse);
+    levels_.push_back(std::move(coarse));
+  }
+  const Layout& L = levels_[0].grid.layout();
+  cg_r_ = grid::Field(L);
+  cg_z_ = grid::Field(L);
+  cg_p_ = grid::Field(L);
+  cg_q_ = grid::Field(L);
+}
+
+void Multigrid::build_level0(const grid::FluidMask& mask) {
+  Level lv;
+  lv.grid = mask.grid();
+  const Layout& L = lv.grid.layout();
+  const double ih2 = 1.0 / (lv.grid.h() * lv.grid.h());
+  spacing_.push_back({lv.grid.h(), lv.grid.h(), lv.grid.h()});
+  lv.cell.assign(mask.cell_data(), mask.cell_data() + L.size);
+  for (int c = 0; c < 3; ++c) {
+    lv.a[c].assign(L.size, 0.0);
+    const std::int8_t* fs = mask.face_data(c);
+    for (std::size_t idx = 0; idx < L.size; ++idx)
+      lv.a[c][idx] = fs[idx] == static_cast<std::int8_t>(FaceState::kActive) ? ih2 : 0.0;
+    grid::fill_periodic_halo(lv.grid, lv.a[c].data());
+  }
+  finish_level(lv);
+  fluid_cells_ = 0;
+  for (const RowRun& r : lv.runs) fluid_cells_ += static_cast<std::size_t>(r.count);
+  levels_.push_back(std::move(lv));
+}
+
+void Multigrid::build_coarse(const Level& fine, std::array<int, 3> r, Level& lv) {
+  const grid::Grid& gf = fine.grid;
+  lv.factor = r;
+  // The Grid keeps the spacing of the finest coarsened axis; spacing_ holds all three.
+  lv.grid = grid::Grid(gf.origin(), gf.h(), {gf.n(0) / r[0], gf.n(1) / r[1], gf.n(2) / r[2]},
+                       gf.faces(), 1);
+  Spacing hs = spacing_.back();
+  for (int a = 0; a < 3; ++a) hs[a] *= r[a];
+  spacing_.push_back(hs);
+  const Layout& L = lv.grid.layout();
+  const Layout& F = gf.layout();
+  lv.cell.assign(L.size, static_cast<std::int8_t>(CellState::kSolid));
+  for (int k = 0; k < L.n[2]; ++k)
+    for (int j = 0; j < L.n[1]; ++j)
+      for (int i = 0; i < L.n[0]; ++i) {
+        bool any = false;
+        for (int dk = 0; dk < r[2]; ++dk)
+          for (int dj = 0; dj < r[1]; ++dj)
+            for (int di = 0; di < r[0]; ++di)
+              any =
+                  any || fine.cell[F.index(r[0] * i + di, r[1] * j + dj, r[2] * k + dk)] == kFluid;
+        if (any) lv.cell[L.index(i, j, k)] = kFluid;
+      }
+  mark_box_ghosts(lv.grid, lv.cell);
+  grid::fill_periodic_halo(lv.grid, lv.cell.data());
+  for (int c = 0; c < 3; ++c) {
+    lv.a[c].assign(L.size, 0.0);
+    const int b1 = (c + 1) % 3, b2 = (c + 2) % 3;
+    const int e0 = grid::face_slot_end(lv.grid, c, 0), e1 = grid::face_slot_end(lv.grid, c, 1),
+              e2 = grid::face_slot_end(lv.grid, c, 2);
+    for (int k = 0; k < e2; ++k)
+      for (int j = 0; j < e1; ++j)
+        for (int i = 0; i < e0; ++i) {
+          const int q[3] = {r[0] * i, r[1] * j, r[2] * k};
+          double s = 0.0;
+          for (int d2 = 0; d2 < r[b2]; ++d2)
+            for (int d1 = 0; d1 < r[b1]; ++d1) {
+              int f[3] = {q[0], q[1], q[2]};
+              f[b1] += d1;
+              f[b2] += d2;
+              s += fine.a[c][F.index(f[0], f[1], f[2])];
+            }
+          // open fraction of the coarse face, times the ratio of spacings squared (the fine
+          // coefficients carry 1 / h_c^2)
+          lv.a[c][L.index(i, j, k)] = s / (r[b1] * r[b2] * r[c] * r[c]);
+        }
+    // A periodic axis of one cell couples a cell with itself: no coupling at all.
+    if (lv.grid.periodic(c) && L.n[c] == 1) std::fill(lv.a[c].begin(), lv.a[c].end(), 0.0);
+    grid::fill_periodic_halo(lv.grid, lv.a[c].data());
+  }
+  finish_level(lv);
+}
+
+void Multigrid::finish_level(Level& lv) {
+  const Layout& L = lv.grid.layout();
+  lv.inv_h2 = 1.0;  // the coefficients a carry 1 / h_c^2
+  lv.diag.assign(L.size, 0.0);
+  for (int k = 0; k < L.n[2]; ++k)
+    for (int j = 0; j < L.n[1]; ++j)
+      for (int i = 0; i < L.n[0]; ++i) {
+        const std::ptrdiff_t idx = L.index(i, j, k);
+        if (lv.cell[idx] != kFluid) continue;
+        double d = 0.0;
+        for (int c = 0; c < 3; ++c) {
+          const std::ptrdiff_t s = L.stride[c];
+          d += lv.a[c][idx] * (lv.cell[idx - s] == kOutflowGhost ? 2.0 : 1.0);
+          d += lv.a[c][idx + s] * (lv.cell[idx + s] == kOutflowGhost ? 2.0 : 1.0);
+          if (lv.cell[idx - s] == kOutflowGhost && lv.a[c][idx] > 0) singular_ = false;
+          if (lv.cell[idx + s] == kOutflowGhost && lv.a[c][idx + s] > 0) singular_ = false;
+        }
+        lv.diag[idx] = d;
+      }
+  // Cells with no open face (isolated) take no part in the solve.
+  for (std::size_t idx = 0; idx < L.size; ++idx)
+    if (lv.cell[idx] == kFluid && lv.diag[idx] <= 0.0)
+      lv.cell[idx] = static_cast<std::int8_t>(CellState::kSolid);
+  lv.runs = grid::make_runs(
+      L, L.n, [](std::int8_t s) { return s == kFluid; }, lv.cell.data());
+  // Regular cells (isotropic level, all six faces fully open, no Dirichlet face) take the plain
+  // seven-point stencil without reading the coefficient arrays.
+  const Spacing& hs = spacing_.back();
+  lv.a_open = (hs[0] == hs[1] && hs[1] == hs[2]) ? 1.0 / (hs[0] * hs[0]) : 0.0;
+  lv.regular.assign(L.size, 0);
+  if (lv.a_open > 0) {
+    auto full = [&](double a) { return std::abs(a - lv.a_open) <= 1e-14 * lv.a_open; };
+    for (std::size_t idx = 0; idx < L.size; ++idx) {
+      if (lv.cell[idx] != kFluid) continue;
+      bool reg = full(lv.diag[idx] / 6.0);
+      for (int c = 0; c < 3 && reg; ++c) {
+        const std::ptrdiff_t st = L.stride[c];
+        const auto i = static_cast<std::ptrdiff_t>(idx);
+        reg = full(lv.a[c][idx]) && full(lv.a[c][static_cast<std::size_t>(i + st)]) &&
+              lv.cell[static_cast<std::size_t>(i - st)] != kOutflowGhost &&
+              lv.cell[static_cast<std::size_t>(i + st)] != kOutflowGhost;
+      }
+      lv.regular[idx] = reg ? 1 : 0;
+    }
+  }
+  lv.x = grid::Field(L);
+  lv.b = grid::Field(L);
+  lv.r = grid::Field(L);
+}
+
+double Multigrid::level_dot(const Level& lv, const double* a, const double* b) const {
+  double s = 0.0;
+  const auto nruns = static_cast<std::ptrdiff_t>(lv.runs.size());
+#pragma omp parallel for reduction(+ : s) schedule(static)
+  for (std::ptrdiff_t r = 0; r < nruns; ++r) {
+    const RowRun run = lv.runs[r];
+    for (int m = 0; m < run.count; ++m) s += a[run.begin + m] * b[run.begin + m];
+  }
+  return s;
+}
+
+void Multigrid::level_remove_mean(const Level& lv, double* x) const {
+  double s = 0.0, n = 0.0;
+  const auto nruns = static_cast<std::ptrdiff_t>(lv.runs.size());
+#pragma omp parallel for reduction(+ : s, n) schedule(static)
+  for (std::ptrdiff_t r = 0; r < nruns; ++r) {
+    const RowRun run = lv.runs[r];
+    for (int m = 0; m < run.count; ++m) s += x[run.begin + m];
+    n += run.count;
+  }
+  const double mean = n > 0 ? s / n : 0.0;
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t r = 0; r < nruns; ++r) {
+    const RowRun run = lv.runs[r];
+    for (int m = 0; m < run.count; ++m) x[run.begin + m] -= mean;
+  }
+}
+
+void Multigrid::level_apply(const Level& lv, double* x, double* y) const {
+  grid::fill_periodic_halo(lv.grid, x);
+  const Layout& L = lv.grid.layout();
+  const std::ptrdiff_t sy = L.stride[1], sz = L.stride[2];
+  const double* ax = lv.a[0].data();
+  const double* ay = lv.a[1].data();
+  const double* az = lv.a[2].data();
+  const double* dg = lv.diag.data();
+  const std::uint8_t* reg = lv.regular.data();
+  const double ao = lv.a_open;
+  const auto nruns = static_cast<std::ptrdiff_t>(lv.runs.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t r = 0; r < nruns; ++r) {
+    const RowRun run = lv.runs[r];
+    for (std::ptrdiff_t c = run.begin; c < run.begin + run.count; ++c) {
+      if (reg[c]) {
+        y[c] =
+            ao * (x[c - 1] + x[c + 1] + x[c - sy] + x[c + sy] + x[c - sz] + x[c + sz] - 6.0 * x[c]);
+      } else {
+        const double s = ax[c] * x[c - 1] + ax[c + 1] * x[c + 1] + ay[c] * x[c - sy] +
+                         ay[c + sy] * x[c + sy] + az[c] * x[c - sz] + az[c + sz] * x[c + sz];
+        y[c] = s - dg[c] * x[c];
+      }
+    }
+  }
+}
+
+void Multigrid::smooth(Level& lv, int color_first, int sweeps) {
+  const Layout& L = lv.grid.layout();
+  const std::ptrdiff_t sy = L.stride[1], sz = L.stride[2];
+  const double* ax = lv.a[0].data();
+  const double* ay = lv.a[1].data();
+  const double* az = lv.a[2].data();
+  const double* dg = lv.diag.data();
+  const std::uint8_t* reg = lv.regular.data();
+  const double h2_6 = lv.a_open > 0 ? 1.0 / lv.a_open / 6.0 : 0.0;
+  const double omega = options_.relaxation;
+  double* x = lv.x.data();
+  const double* b = lv.b.data();
+  const auto nruns = static_cast<std::ptrdiff_t>(lv.runs.size());
+  for (int sweep = 0; sweep < sweeps; ++sweep) {
+    for (int half = 0; half < 2; ++half) {
+      const int color = (color_first + half) & 1;
+      grid::fill_periodic_halo(lv.grid, x);
+#pragma omp parallel for schedule(static)
+      for (std::ptrdiff_t r = 0; r < nruns; ++r) {
+        const RowRun run = lv.runs[r];
+        const int start = ((run.i + run.j + run.k) & 1) == color ? 0 : 1;
+        for (std::ptrdiff_t c = run.begin + start; c < run.begin + run.count; c += 2) {
+          double gs;
+          if (reg[c]) {
+            gs = (x[c - 1] + x[c + 1] + x[c - sy] + x[c + sy] + x[c - sz] + x[c + sz]) / 6.0 -
+                 h2_6 * b[c];
+          } else {
+            const double s = ax[c] * x[c - 1] + ax[c + 1] * x[c + 1] + ay[c] * x[c - sy] +
+                             ay[c + sy] * x[c + sy] + az[c] * x[c - sz] + az[c + sz] * x[c + sz];
+            gs = (s - b[c]) / dg[c];
+          }
+          x[c] += omega * (gs - x[c]);
+        }
+      }
+    }
+  }
+}
+
+void Multigrid::residual(Level& lv) {
+  level_apply(lv, lv.x.data(), lv.r.data());
+  const auto nruns = static_cast<std::ptrdiff_t>(lv.runs.size());
+  double* r = lv.r.data();
+  const double* b = lv.b.data();
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t q = 0; q < nruns; ++q) {
+    const RowRun run = lv.runs[q];
+    for (std::ptrdiff_t c = run.begin; c < run.begin + run.count; ++c) r[c] = b[c] - r[c];
+  }
+}
+
+void Multigrid::restrict_to(const Level& fine, Level& coarse) {
+  const Layout& F = fine.grid.layout();
+  const std::array<int, 3> f3 = coarse.factor;
+  const double w = 1.0 / (f3[0] * f3[1] * f3[2]);
+  const double* r = fine.r.data();
+  double* b = coarse.b.data();
+  const auto nruns = static_cast<std::ptrdiff_t>(coarse.runs.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t q = 0; q < nruns; ++q) {
+    const RowRun run = coarse.runs[q];
+    const Index3 p{run.i, run.j, run.k};
+    for (int m = 0; m < run.count; ++m) {
+      // mean of the children; non-fluid fine cells hold r = 0
+      double s = 0.0;
+      for (int dk = 0; dk < f3[2]; ++dk)
+        for (int dj = 0; dj < f3[1]; ++dj) {
+          const std::ptrdiff_t f = F.index(f3[0] * (p.i + m), f3[1] * p.j + dj, f3[2] * p.k + dk);
+          s += r[f];
+          if (f3[0] == 2) s += r[f + 1];
+        }
+      b[run.begin + m] = w * s;
+    }
+  }
+}
+
+void Multigrid::prolong_add(const Level& coarse, Level& fine) {
+  const Layout& C = coarse.grid.layout();
+  const std::array<int, 3> f3 = coarse.factor;
+  const double* e = coarse.x.data();
+  double* x = fine.x.data();
+  const auto nruns = static_cast<std::ptrdiff_t>(fine.runs.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t q = 0; q < nruns; ++q) {
+    const RowRun run = fine.runs[q];
+    const Index3 p{run.i, run.j, run.k};
+    const std::ptrdiff_t base = C.index(0, p.j / f3[1], p.k / f3[2]);
+    if (f3[0] == 2)
+      for (int m = 0; m < run.count; ++m) x[run.begin + m] += e[base + (p.i + m) / 2];
+    else
+      for (int m = 0; m < run.count; ++m) x[run.begin + m] += e[base + p.i + m];
+  }
+}
+
+void Multigrid::coarse_solve(Level& lv) {
+  // Jacobi-preconditioned CG to (near) machine precision: the coarsest grid is tiny.
+  const Layout& L = lv.grid.layout();
+  std::vector<double> r(L.size, 0.0), p(L.size, 0.0), q(L.size, 0.0), z(L.size, 0.0);
+  double* x = lv.x.data();
+  const double* b = lv.b.data();
+  if (singular_) level_remove_mean(lv, lv.b.data());
+  for (const RowRun& run : lv.runs)
+    for (std::ptrdiff_t c = run.begin; c < run.begin + run.count; ++c) {
+      x[c] = 0.0;
+      r[c] = b[c];
+    }
+  const double bnorm = std::sqrt(level_dot(lv, r.data(), r.data()));
+  if (bnorm == 0.0) return;
+  auto precondition = [&]() {
+    for (const RowRun& run : lv.runs)
+      for (std::ptrdiff_t c = run.begin; c < run.begin + run.count; ++c) z[c] = -r[c] / lv.diag[c];
+  };
+  precondition();
+  p = z;
+  double rz = level_dot(lv, r.data(), z.data());
+  std::size_t n = 0;
+  for (const RowRun& run : lv.runs) n += static_cast<std::size_t>(run.count);
+  const int max_iter = static_cast<int>(4 * n + 50);
+  for (int it = 0; it < max_iter; ++it) {
+    level_apply(lv, p.data(), q.data());
+    const double pq = level_dot(lv, p.data(), q.data());
+    if (pq == 0.0) break;
+    const double alpha = rz / pq;
+    for (const RowRun& run : lv.runs)
+      for (std::ptrdiff_t c = run.begin; c < run.begin + run.count; ++c) {
+        x[c] += alpha * p[c];
+        r[c] -= alpha * q[c];
+      }
+    if (std::sqrt(level_dot(lv, r.data(), r.data())) <= 1e-13 * bnorm) break;
+    precondition();
+    const double rz_new = level_dot(lv, r.data(), z.data());
+    const double beta = rz_new / rz;
+    rz = rz_new;
+    for (const RowRun& run : lv.runs)
+      for (std::ptrdiff_t c = run.begin; c < run.begin + run.count; ++c) p[c] = z[c] + beta * p[c];
+  }
+  if (singular_) level_remove_mean(lv, x);
+}
+
+void Multigrid::zero_fluid(const Level& lv, double* x) const {
+  const auto nruns = static_cast<std::ptrdiff_t>(lv.runs.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t q = 0; q < nruns; ++q) {
+    const RowRun run = lv.runs[q];
+    for (std::ptrdiff_t c = run.begin; c < run.begin + run.count; ++c) x[c] = 0.0;
+  }
+}
+
+void Multigrid::cycle(int l) {
+  Level& lv = levels_[l];
+  if (l + 1 == levels()) {
+    coarse_solve(lv);
+    return;
+  }
+  smooth(lv, 0, options_.pre_smooth);
+  residual(lv);
+  Level& next = levels_[l + 1];
+  restrict_to(lv, next);
+  zero_fluid(next, next.x.data());
+  cycle(l + 1);
+  prolong_add(next, lv);
+  smooth(lv, 1, options_.post_smooth);
+}
+
+void Multigrid::vcycle(const grid::Field& r, grid::Field& e) {
+  Level& lv = levels_[0];
+  const auto nruns = static_cast<std::ptrdiff_t>(lv.runs.size());
+  double* b = lv.b.data();
+  double* x0 = lv.x.data();
+  const double* rr = r.data();
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t q = 0; q < nruns; ++q) {
+    const RowRun run = lv.runs[q];
+    for (std::ptrdiff_t c = run.begin; c < run.begin + run.count; ++c) {
+      b[c] = rr[c];
+      x0[c] = 0.0;  // entries outside the fluid are never written: they stay 0
+    }
+  }
+  cycle(0);
+  double* ee = e.data();
+  const double* x = lv.x.data();
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t q = 0; q < nruns; ++q) {
+    const RowRun run = lv.runs[q];
+    for (std::ptrdiff_t c = run.begin; c < run.begin + run.count; ++c) ee[c] = x[c];
+  }
+  if (singular_) remove_mean(e);
+}
+
+void Multigrid::apply(grid::Field& x, grid::Field& y) const {
+  level_apply(levels_[0], x.data(), y.data());
+}
+
+double Multigrid::norm(const grid::Field& f) const {
+  return std::sqrt(level_dot(levels_[0], f.data(), f.data()));
+}
+double Multigrid::dot(const grid::Field& a, const grid::Field& b) const {
+  return level_dot(levels_[0], a.data(), b.data());
+}
+void Multigrid::remove_mean(grid::Field& f) const { level_remove_mean(levels_[0], f.data()); }
+
+namespace {
+/// Zero every entry of x that is not a fluid cell of the level (ghosts included).
+void zero_outside(const std::vector<std::int8_t>& cell, grid::Field& x) {
+  double* d = x.data();
+  const auto n = static_cast<std::ptrdiff_t>(cell.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < n; ++i)
+    if (cell[i] != kFluid) d[i] = 0.0;
+}
+}  // namespace
+
+SolveReport Multigrid::solve_pcg(const grid::Field& b_in, grid::Field& x, double rel_tol,
+                                 double abs_tol, int max_iter) {
+  const Level& lv = levels_[0];
+  const auto nruns = static_cast<std::ptrdiff_t>(lv.runs.size());
+  zero_outside(lv.cell, x);
+  // b (projected onto the range when singular) is kept in cg_z_ until the first preconditioning.
+  grid::Field& r = cg_r_;
+  grid::Field& z = cg_z_;
+  grid::Field& p = cg_p_;
+  grid::Field& q = cg_q_;
+  {
+    const double* bb = b_in.data();
+    double* zz = z.data();
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t k = 0; k < nruns; ++k) {
+      const RowRun run = lv.runs[k];
+      for (std::ptrdiff_t c = run.begin; c < run.begin + run.count; ++c) zz[c] = bb[c];
+    }
+  }
+  if (singular_) remove_mean(z);
+  const double bnorm = norm(z);
+  apply(x, r);
+  double* rr = r.data();
+  {
+    const double* zz = z.data();
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t k = 0; k < nruns; ++k) {
+      const RowRun run = lv.runs[k];
+      for (std::ptrdiff_t c = run.begin; c < run.begin + run.count; ++c) rr[c] = zz[c] - rr[c];
+    }
+  }
+  SolveReport rep;
+  const double target = std::max(rel_tol * bnorm, abs_tol);
+  double rnorm = norm(r);
+  auto finish = [&](int it) {
+    rep.iterations = it;
+    rep.relative_residual = bnorm > 0 ? rnorm / bnorm : 0.0;
+    rep.converged = rnorm <= target;
+    if (singular_) remove_mean(x);
+    return rep;
+  };
+  if (rnorm <= target || bnorm == 0.0) return finish(0);
+  vcycle(r, z);
+  double* pp = p.data();
+  const double* zz = z.data();
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t k = 0; k < nruns; ++k) {
+    const RowRun run = lv.runs[k];
+    for (std::ptrdiff_t c = run.begin; c < run.begin + run.count; ++c) pp[c] = zz[c];
+  }
+  double rz = dot(r, z);
+  double* xx = x.data();
+  const double* qq = q.data();
+  for (int it = 1; it <= max_iter; ++it) {
+    apply(p, q);
+    const double alpha = rz / dot(p, q);
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t k = 0; k < nruns; ++k) {
+      const RowRun run = lv.runs[k];
+      for (std::ptrdiff_t c = run.begin; c < run.begin + run.count; ++c) {
+        xx[c] += alpha * pp[c];
+        rr[c] -= alpha * qq[c];
+      }
+    }
+    rnorm = norm(r);
+    if (rnorm <= target || it == max_iter) return finish(it);
+    vcycle(r, z);
+    const double rz_new = dot(r, z);
+    const double beta = rz_new / rz;
+    rz = rz_new;
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t k = 0; k < nruns; ++k) {
+      const RowRun run = lv.runs[k];
+      for (std::ptrdiff_t c = run.begin; c < run.begin + run.count; ++c)
+        pp[c] = zz[c] + beta * pp[c];
+    }
+  }
+  return finish(max_iter);
+}
+
+SolveReport Multigrid::solve_vcycles(const grid::Field& b, grid::Field& x, double rel_tol,
+                                     int max_iter) {
+  const Level& lv = levels_[0];
+  const auto nruns = static_cast<std::ptrdiff_t>(lv.runs.size());
+  zero_outside(lv.cell, x);
+  grid::Field bb(lv.grid.layout());
+  {
+    const double* src = b.data();
+    double* dst = bb.data();
+    for (std::ptrdiff_t k = 0; k < nruns; ++k) {
+      const RowRun run = lv.runs[k];
+      for (std::ptrdiff_t c = run.begin; c < run.begin + run.count; ++c) dst[c] = src[c];
+    }
+  }
+  if (singular_) remove_mean(bb);
+  const double bnorm = norm(bb);
+  SolveReport rep;
+  for (int it = 0; it <= max_iter; ++it) {
+    apply(x, cg_r_);
+    double* rr = cg_r_.data();
+    const double* bd = bb.data();
+    for (std::ptrdiff_t k = 0; k < nruns; ++k) {
+      const RowRun run = lv.runs[k];
+      for (std::ptrdiff_t c = run.begin; c < run.begin + run.count; ++c) rr[c] = bd[c] - rr[c];
+    }
+    const double rnorm = norm(cg_r_);
+    rep.iterations = it;
+    rep.relative_residual = bnorm > 0 ? rnorm / bnorm : 0.0;
+    rep.converged = rnorm <= rel_tol * bnorm;
+    if (rep.converged || it == max_iter) break;
+    vcycle(cg_r_, cg_z_);
+    double* xx = x.data();
+    const double* zz = cg_z_.data();
+    for (std::ptrdiff_t k = 0; k < nruns; ++k) {
+      const RowRun run = lv.runs[k];
+      for (std::ptrdiff_t c = run.begin; c < run.begin + run.count; ++c) xx[c] += zz[c];
+    }
+  }
+  if (singular_) remove_mean(x);
+  return rep;
+}
+
+}  // namespace ibdem::fluid

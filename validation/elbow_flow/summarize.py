@@ -1,0 +1,112 @@
+#!/usr/bin/python3
+"""Summarise elbow_flow runs: time-averaged pressure drops and axial-velocity profiles.
+
+Usage: summarize.py OUT_DIR [OUT_DIR ...] --average-from-flow-throughs 1 --results DIR
+
+For each run folder (written by elbow_flow) it reads series.csv and profiles.csv, averages the
+series over t >= (flow-throughs) * 0.2304 m / U, and writes to DIR: summary.csv (one row per U:
+mean and standard deviation of the inlet-outlet pressure drop and of the drops across the two
+averaging regions of the paper, with the straight-pipe Poiseuille drop for comparison),
+profiles_U*.csv (copies) and profiles.png (axial velocity over U in the plane y = 0).
+Uses Debian's python3 (numpy, matplotlib).
+"""
+import csv
+import math
+import os
+import shutil
+import sys
+
+import numpy as np
+
+L_CENTRELINE = 0.0635 + 0.5 * math.pi * 0.0254 + 0.127  # m (DESIGN §2)
+D = 0.0254
+MU = 1.0e-3
+RHO = 1000.0
+
+
+def read_series(path):
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
+
+
+def main(argv):
+    dirs, flow_throughs, results = [], 1.0, "results"
+    i = 0
+    while i < len(argv):
+        if argv[i] == "--average-from-flow-throughs":
+            flow_throughs = float(argv[i + 1])
+            i += 2
+        elif argv[i] == "--results":
+            results = argv[i + 1]
+            i += 2
+        else:
+            dirs.append(argv[i])
+            i += 1
+    os.makedirs(results, exist_ok=True)
+    summary = []
+    profiles = {}
+    for d in dirs:
+        s = read_series(os.path.join(d, "series.csv"))
+        U = round(s["Q_in"][-1] / (0.25 * math.pi * D**2), 6)  # the inlet carries U pi D^2 / 4
+        t0 = flow_throughs * L_CENTRELINE / U
+        sel = s["t"] >= t0
+        dp = s["dp_inlet_outlet"][sel]
+        dp_h = (s["p_x1.5D"] - s["p_x2.5D"])[sel]
+        dp_v = (s["p_z4D_below_outlet"] - s["p_z3D_below_outlet"])[sel]
+        poiseuille = 32.0 * MU * U / D**2  # Pa/m
+        summary.append({
+            "U_m_per_s": U,
+            "Re": RHO * U * D / MU,
+            "t_end_s": s["t"][-1],
+            "average_from_s": t0,
+            "samples": int(sel.sum()),
+            "dp_inlet_outlet_mean_Pa": dp.mean(),
+            "dp_inlet_outlet_std_Pa": dp.std(),
+            "dp_poiseuille_straight_same_length_Pa": poiseuille * L_CENTRELINE,
+            "dpdx_horizontal_region_mean_Pa_per_m": dp_h.mean() / D,
+            "dpdz_vertical_region_mean_Pa_per_m": dp_v.mean() / D,
+            "dpdx_poiseuille_Pa_per_m": poiseuille,
+            "loss_coefficient_excess_K": (dp.mean() - poiseuille * L_CENTRELINE) / (0.5 * RHO * U**2),
+        })
+        dst = os.path.join(results, "profiles_U%.2f.csv" % U)
+        shutil.copy(os.path.join(d, "profiles.csv"), dst)
+        with open(os.path.join(d, "profiles.csv")) as f:
+            profiles[U] = list(csv.DictReader(f))
+    with open(os.path.join(results, "summary.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(summary[0].keys()))
+        w.writeheader()
+        for r in summary:
+            w.writerow(r)
+    for r in summary:
+        print(" | ".join("%s=%.4g" % (k, v) for k, v in r.items()))
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        names = []
+        for rows in profiles.values():
+            for r in rows:
+                if r["profile"] not in names:
+                    names.append(r["profile"])
+        fig, axes = plt.subplots(2, 3, figsize=(12, 7))
+        for ax, name in zip(axes.flat, names):
+            for U, rows in sorted(profiles.items()):
+                pts = [(float(r["coordinate_m"]), float(r["velocity_m_per_s"]) / U)
+                       for r in rows if r["profile"] == name and r["fluid"] == "1"]
+                if pts:
+                    x, v = zip(*pts)
+                    ax.plot(x, v, "o-", ms=3, label="U = %.2f m/s" % U)
+            ax.set_title(name, fontsize=9)
+            ax.set_xlabel("m")
+            ax.set_ylabel("axial velocity / U")
+            ax.grid(True, alpha=0.3)
+        axes.flat[0].legend(fontsize=8)
+        fig.tight_layout()
+        fig.savefig(os.path.join(results, "profiles.png"), dpi=110)
+    except ImportError:
+        pass
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
