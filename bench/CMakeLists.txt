@@ -1,8 +1,8 @@
 # Benchmarks: plain programs that print their own figures (docs/performance.md records them).
 # DEM: bench/dem/dem_bed (the LIGGGHTS peer's lattice bed), bench/dem/dem_pipe (grains in a pipe).
-foreach(name dem_bed dem_pipe)
+foreach(name dem_bed dem_pipe dem_elbow)
   add_executable(bench_${name} dem/${name}.cpp)
-  target_link_libraries(bench_${name} PRIVATE ibdem_dem)
+  target_link_libraries(bench_${name} PRIVATE ibdem_dem ibdem_warnings)
 endforeach()
 # Fluid: bench/fluid/fluid_step_bench (a whole fluid step on the elbow, 1 and 2 threads).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fluid/CMakeLists.txt AND TARGET ibdem_fluid)
