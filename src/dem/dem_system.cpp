@@ -273,9 +273,10 @@ void DemSystem::compute_forces(double dt) {
   const double* mass = p.mass.data();
 
   // One pair q of grain i: force on i into (f, t), reaction scattered into j, record kept.
-  auto pair = [=](std::size_t i, std::uint32_t q, Vec3& f, Vec3& t) {
+  // d: the separation x[i] - x[j] + shifts[code[q]], computed by the caller.
+  auto pair = [=](std::size_t i, std::uint32_t q, const Vec3& d, Vec3& f, Vec3& t)
+      __attribute__((always_inline)) {
     const std::uint32_t j = nbr[q];
-    const Vec3 d = x[i] - x[j] + shifts[code[q]];
     const double ri = rad[i], rj = rad[j];
     const double cut = ri + rj;
     const double d2 = norm2(d);
@@ -318,57 +319,74 @@ void DemSystem::compute_forces(double dt) {
   const geometry::PipePath* pipe = pipe_ ? &*pipe_ : nullptr;
   const geometry::Plane* planes = planes_.data();
   const std::size_t n_planes = planes_.size();
-  auto finish = [&, x, v, w, rad, mass, force, torque](std::size_t i) {
+  // Wall contacts of grain i, added to (f, t) in slot order: out of line, since only the few
+  // grains flagged near a wall need them and the common path stays short.
+  auto walls =
+      [&, x, v, w, rad, mass ](std::size_t i, Vec3 & f, Vec3 & t) __attribute__((noinline)) {
+    const double ri = rad[i];
+    const Vec3 xi = x[i], vi = v[i], wi = w[i];
+    const double mi = mass[i];
+    // One wall contact: n from the wall to the grain, overlap delta, slot s.
+    auto wall_contact = [&](std::size_t s, const Vec3& nrm, double delta) {
+      const std::size_t slot = i * ws + s;
+      if (delta <= 0.0) {
+        if (wall_delta_[slot] != 0.0 || nonzero(p.wall_xi[slot])) {
+          p.wall_xi[slot] = Vec3{};
+          wall_f_[slot] = Vec3{};
+          wall_ft_[slot] = Vec3{};
+          wall_delta_[slot] = 0.0;
+        }
+        return;
+      }
+      const double ci = contact_radius(ri, delta);  // LIGGGHTS: r - delta/2, walls too
+      const Vec3 vrel = vi - cross(ci * wi, nrm);
+      const ContactForce cf = hertz_mindlin(wc, nrm, delta, vrel, ri, mi, dt, p.wall_xi[slot]);
+      f += cf.force;
+      t -= ci * cross(nrm, cf.ft);
+      wall_f_[slot] = cf.force;
+      wall_ft_[slot] = cf.ft;
+      wall_n_[slot] = nrm;
+      wall_delta_[slot] = delta;
+    };
+    std::size_t s = 0;
+    if (pipe) {
+      if (near_wall_[i * ws]) {
+        const geometry::WallQuery wq = pipe->query(xi, p.wall_hint[i]);
+        p.wall_hint[i] = wq.center.segment;
+        wall_contact(0, -wq.normal, ri + wq.signed_distance);
+      }
+      s = 1;
+    }
+    for (std::size_t k = 0; k < n_planes; ++k, ++s) {
+      if (!near_wall_[i * ws + s]) continue;
+      const geometry::Plane& pl = planes[k];
+      wall_contact(s, pl.normal, ri - dot(xi - pl.point, pl.normal));
+    }
+  };
+  const unsigned char* near = near_wall_.data();
+  const Vec3* ext_f = p.external_force.data();
+  const Vec3* ext_t = p.external_torque.data();
+  const double* inv_m = p.inv_mass.data();
+  const double* inv_i = p.inv_inertia.data();
+  Vec3* vel = p.v.data();
+  Vec3* omg = p.omega.data();
+  auto finish = [
+    &walls, ws, near, rad, mass, force, torque, rho_f, g, ext_f, ext_t, half, inv_m, inv_i, vel,
+    omg
+  ](std::size_t i) __attribute__((always_inline)) {
     Vec3 f = force[i], t = torque[i];
     const double ri = rad[i];
-    if (ws > 0) {
-      const Vec3 xi = x[i], vi = v[i], wi = w[i];
-      const double mi = mass[i];
-      // One wall contact: n from the wall to the grain, overlap delta, slot s.
-      auto wall_contact = [&](std::size_t s, const Vec3& nrm, double delta) {
-        const std::size_t slot = i * ws + s;
-        if (delta <= 0.0) {
-          if (wall_delta_[slot] != 0.0 || nonzero(p.wall_xi[slot])) {
-            p.wall_xi[slot] = Vec3{};
-            wall_f_[slot] = Vec3{};
-            wall_ft_[slot] = Vec3{};
-            wall_delta_[slot] = 0.0;
-          }
-          return;
-        }
-        const double ci = contact_radius(ri, delta);  // LIGGGHTS: r - delta/2, walls too
-        const Vec3 vrel = vi - cross(ci * wi, nrm);
-        const ContactForce cf = hertz_mindlin(wc, nrm, delta, vrel, ri, mi, dt, p.wall_xi[slot]);
-        f += cf.force;
-        t -= ci * cross(nrm, cf.ft);
-        wall_f_[slot] = cf.force;
-        wall_ft_[slot] = cf.ft;
-        wall_n_[slot] = nrm;
-        wall_delta_[slot] = delta;
-      };
-      std::size_t s = 0;
-      if (pipe) {
-        if (near_wall_[i * ws]) {
-          const geometry::WallQuery wq = pipe->query(xi, p.wall_hint[i]);
-          p.wall_hint[i] = wq.center.segment;
-          wall_contact(0, -wq.normal, ri + wq.signed_distance);
-        }
-        s = 1;
-      }
-      for (std::size_t k = 0; k < n_planes; ++k, ++s) {
-        if (!near_wall_[i * ws + s]) continue;
-        const geometry::Plane& pl = planes[k];
-        wall_contact(s, pl.normal, ri - dot(xi - pl.point, pl.normal));
-      }
-    }
+    bool any_wall = false;
+    for (std::size_t s = 0; s < ws; ++s) any_wall = any_wall || near[i * ws + s];
+    if (any_wall) walls(i, f, t);
     const double volume = (4.0 / 3.0) * kPi * ri * ri * ri;
     f += (mass[i] - rho_f * volume) * g;
-    f += p.external_force[i];
-    t += p.external_torque[i];
+    f += ext_f[i];
+    t += ext_t[i];
     force[i] = f;
     torque[i] = t;
-    p.v[i] += (half * p.inv_mass[i]) * f;
-    p.omega[i] += (half * p.inv_inertia[i]) * t;
+    vel[i] += (half * inv_m[i]) * f;
+    omg[i] += (half * inv_i[i]) * t;
   };
 
   // Pair forces by slabs (neighbor_list.hpp): even slabs, then odd slabs, each slab serially
@@ -380,10 +398,30 @@ void DemSystem::compute_forces(double dt) {
   const std::uint32_t* slab = nl.slab_start.data();
   const std::size_t n_slabs = nl.slab_count();
   const bool far = nl.has_far_pairs();
+  // Most listed pairs do not touch: a branch-free first pass keeps the pairs that touch or must
+  // have their spring reset (the others are no-ops of pair()), so the contact test mispredicts
+  // no branch; pair() then runs on those alone, in list order (same results).
   auto slab_pairs = [&](std::size_t k) {
+    constexpr std::uint32_t kBatch = 64;
+    std::uint32_t hit[kBatch];
+    Vec3 hit_d[kBatch];
     for (std::size_t i = slab[k]; i < slab[k + 1]; ++i) {
       Vec3 f = force[i], t = torque[i];
-      for (std::uint32_t q = start[i]; q < near_end[i]; ++q) pair(i, q, f, t);
+      const Vec3 xi = x[i];
+      const double ri = rad[i];
+      for (std::uint32_t q0 = start[i]; q0 < near_end[i]; q0 += kBatch) {
+        const std::uint32_t q1 = std::min(near_end[i], q0 + kBatch);
+        std::uint32_t n_hit = 0;
+        for (std::uint32_t q = q0; q < q1; ++q) {
+          const std::uint32_t j = nbr[q];
+          const Vec3 d = xi - x[j] + shifts[code[q]];
+          const double cut = ri + rad[j];
+          hit[n_hit] = q;
+          hit_d[n_hit] = d;
+          n_hit += static_cast<std::uint32_t>((norm2(d) < cut * cut) | (touch[q] != 0));
+        }
+        for (std::uint32_t h = 0; h < n_hit; ++h) pair(i, hit[h], hit_d[h], f, t);
+      }
       force[i] = f;
       torque[i] = t;
     }
@@ -397,14 +435,12 @@ void DemSystem::compute_forces(double dt) {
   // share (schedule and thread count do not change the results).
   const int chunk = static_cast<int>(
       std::max<std::size_t>(1, n_even / (4 * static_cast<std::size_t>(omp_get_max_threads()))));
-#pragma omp parallel for schedule(dynamic, chunk) if (n >= kParallelMin)
-  for (std::size_t m = 0; m < n_even; ++m) slab_pairs(2 * m);
   const unsigned char* slab_far = nl.slab_has_far.data();
   auto slab_finish_near = [&](std::size_t k) {
     if (!slab_far[k]) slab_finish(k);
   };
-#pragma omp parallel for schedule(dynamic, chunk) if (n >= kParallelMin)
-  for (std::size_t m = 0; m <= n_odd; ++m) {
+  // Task m of the odd pass: odd slab 2m - 1, then the slabs it completes.
+  auto odd_task = [&](std::size_t m) __attribute__((always_inline)) {
     if (m > 0) slab_pairs(2 * m - 1);
     if (m == 0) {
       if (n_slabs > 0) slab_finish_near(0);
@@ -412,13 +448,31 @@ void DemSystem::compute_forces(double dt) {
       slab_finish_near(2 * m - 1);
       if (2 * m < n_slabs) slab_finish_near(2 * m);
     }
+  };
+  if (n < kParallelMin || omp_get_max_threads() == 1) {
+    // One thread: the same operations as the two passes below in a wavefront order, even slab
+    // 2m then odd task m, so that a few slabs stay in cache instead of streaming all grains twice.
+    // Slab 2m's pairs touch slabs 2m and 2m + 1 only, which no odd task < m + 1 touches, and odd
+    // task m needs even slabs <= 2m only: every grain sees its sums in the same order as in the
+    // two passes, so the results are bit-identical to the parallel path.
+    for (std::size_t m = 0; m <= n_odd; ++m) {
+      if (m < n_even) slab_pairs(2 * m);
+      odd_task(m);
+    }
+  } else {
+#pragma omp parallel for schedule(dynamic, chunk)
+    for (std::size_t m = 0; m < n_even; ++m) slab_pairs(2 * m);
+#pragma omp parallel for schedule(dynamic, chunk)
+    for (std::size_t m = 0; m <= n_odd; ++m) odd_task(m);
   }
   if (far) {
     // Far pairs (across a periodic slow axis), serially in list order, then the slabs they touch.
     for (std::size_t i = 0; i < n; ++i) {
       if (near_end[i] == start[i + 1]) continue;
       Vec3 f = force[i], t = torque[i];
-      for (std::uint32_t q = near_end[i]; q < start[i + 1]; ++q) pair(i, q, f, t);
+      for (std::uint32_t q = near_end[i]; q < start[i + 1]; ++q) {
+        pair(i, q, x[i] - x[nbr[q]] + shifts[code[q]], f, t);
+      }
       force[i] = f;
       torque[i] = t;
     }
