@@ -41,6 +41,7 @@ if(IBDEM_GIT)
   set(IBDEM_VERSION_STRING "${PROJECT_VERSION}+${IBDEM_GIT}")
 endif()
 
+include(cmake/IbdemModule.cmake)
 add_subdirectory(src)
 enable_testing()
 add_subdirectory(tests)

@@ -1,17 +1,3 @@
-file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(sources)
-  add_library(ibdem_dem ${sources})
-else()
-  add_library(ibdem_dem INTERFACE)
-endif()
-get_target_property(_type ibdem_dem TYPE)
-if(_type STREQUAL "INTERFACE_LIBRARY")
-  target_link_libraries(ibdem_dem INTERFACE ibdem_geometry)
-else()
-  target_link_libraries(ibdem_dem PUBLIC ibdem_geometry)
-endif()
-# The contact loops call sqrt on values known to be >= 0 and never read errno: let the compiler
-# inline sqrt and hoist loop-invariant ones.
-if(NOT _type STREQUAL "INTERFACE_LIBRARY")
-  target_compile_options(ibdem_dem PRIVATE -fno-math-errno)
-endif()
+# -fno-math-errno: the contact loops call sqrt on values known to be >= 0 and never read errno,
+# so the compiler may inline sqrt and hoist loop-invariant ones.
+ibdem_module(dem DEPENDS ibdem_geometry PRIVATE_OPTIONS -fno-math-errno)
