@@ -127,6 +127,36 @@ void validate(const Case& c) {
     }
   }
 
+  // [grid], [time]: the fluid grid must resolve the pipe and the fluid step must be stable.
+  // D/h >= 8: below it the second-order wall treatment has fewer than four cells per radius
+  // and the multigrid's coarse levels lose the pipe (docs/theory/fluid.md). The Courant number
+  // uses twice the largest inlet velocity (the Poiseuille centreline peak) against the AB2
+  // skew-symmetric scheme's bound 0.5; the viscous number nu dt/h^2 against AB2's 1/12.
+  {
+    const double h = c.particles.diameter / c.grid.cells_per_diameter;
+    const double d_over_h = c.pipe.diameter / h;
+    if (!(d_over_h >= 8.0))
+      throw InputError("grid.cells_per_diameter", num(c.grid.cells_per_diameter),
+                       "the fluid grid cannot resolve the pipe: h = particles.diameter / "
+                       "grid.cells_per_diameter = " + sig(h) + " m gives D/h = " + sig(d_over_h) +
+                       ", which must be >= 8");
+    const double u_peak = 2.0 * c.inlet.max_velocity();
+    const double cfl = u_peak * c.time.fluid_step / h;
+    if (!(cfl <= 0.5))
+      throw InputError("time.fluid_step", num(c.time.fluid_step),
+                       "fluid Courant number 2 U_max dt / h = " + sig(cfl) +
+                           " is above 0.5 (U_max = " + num(c.inlet.max_velocity()) +
+                           " m/s, h = " + sig(h) + " m); use fluid_step <= " +
+                           sig(0.5 * h / u_peak) + " s");
+    const double nu = c.fluid.viscosity / c.fluid.density;
+    const double visc = nu * c.time.fluid_step / (h * h);
+    if (!(visc <= 1.0 / 12.0))
+      throw InputError("time.fluid_step", num(c.time.fluid_step),
+                       "viscous number nu dt / h^2 = " + sig(visc) +
+                           " is above 1/12, the explicit (AB2) diffusion limit; use fluid_step <= " +
+                           sig(h * h / (12.0 * nu)) + " s");
+  }
+
   // [insertion]: the slab must lie in the pipe and hold a grain.
   const auto& ins = c.insertion;
   const double length = pipe.length();

@@ -180,5 +180,19 @@ TEST(CheckCommand, RejectsAnInvalidCase) {
   expect_error([&] { app::check_command(c, out); }, "particles.diameter", "0.03", "D/d");
 }
 
+// Fluid grid and step (issue "Fluid solver": a grid that cannot resolve the pipe, a step above
+// the CFL or viscous limit). Oracle: the rules of case_validation.cpp evaluated by hand for the
+// paper's elbow (D = 25.4 mm, d = 6 mm): cells_per_diameter = 1.8 gives h = 3.33 mm, D/h = 7.62
+// < 8; U = 0.06 m/s, dt = 0.01 s, h = 1 mm gives 2 U dt / h = 1.2 > 0.5; mu = 1 Pa s (glycerol-
+// like) with dt = 1e-3 s, h = 1 mm gives nu dt / h^2 = 1 > 1/12. The paper's own case passes
+// (D/h = 25.4, Courant 0.12, viscous number 0.001): CaseFile.ElbowDemCaseIsValid... covers it.
+TEST(CaseErrors, FluidGridAndStepLimits) {
+  validate_error("[grid]\ncells_per_diameter = 1.8\n", "grid.cells_per_diameter", "1.8",
+                 "cannot resolve the pipe");
+  validate_error("[time]\nfluid_step = 0.01\ndem_substeps = 500\n", "time.fluid_step", "0.01",
+                 "Courant number");
+  validate_error("[fluid]\nviscosity = 1.0\n", "time.fluid_step", "0.001", "viscous number");
+}
+
 }  // namespace
 }  // namespace ibdem::io
