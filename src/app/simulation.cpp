@@ -244,7 +244,7 @@ void Simulation::write_output() {
   if (case_.output.dump) {
     io::LammpsDumpFrame f;
     f.step = step;
-    const auto box = geometry::PipePath(case_.pipe).bounding_box();
+    const auto box = dem_->pipe()->bounding_box();
     f.box_lo = box.lo;
     f.box_hi = box.hi;
     std::vector<std::int64_t> ids(p.id.begin(), p.id.end());
