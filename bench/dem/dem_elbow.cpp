@@ -55,10 +55,11 @@ int main(int argc, char** argv) {
     for (int s = 0; s < steps; ++s) dem.step(dt);
     const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const ContactCounts cc = dem.contact_counts();
-    std::printf("timed %d steps: %.3f s, %.3g particle-steps/s (%.1f ns each, %.2f us per step), "
-                "contacts %zu grain-grain, %zu grain-wall, KE %.3g J\n",
-                steps, t, n * steps / t, 1e9 * t / (n * steps), 1e6 * t / steps, cc.grain_grain,
-                cc.grain_wall, dem.kinetic_energy());
+    std::printf(
+        "timed %d steps: %.3f s, %.3g particle-steps/s (%.1f ns each, %.2f us per step), "
+        "contacts %zu grain-grain, %zu grain-wall, KE %.3g J\n",
+        steps, t, n * steps / t, 1e9 * t / (n * steps), 1e6 * t / steps, cc.grain_grain,
+        cc.grain_wall, dem.kinetic_energy());
   }
   return 0;
 }

@@ -41,13 +41,15 @@ int run_command(const RunOptions& o) {
   if (!o.restart_dir.empty()) {
     state_file = io::CheckpointStore::resolve_restart(o.restart_dir);
     // <out>/checkpoints/<time>/state.bin
-    out = o.out_dir.empty() ? state_file->parent_path().parent_path().parent_path() : fs::path(o.out_dir);
+    out = o.out_dir.empty() ? state_file->parent_path().parent_path().parent_path()
+                            : fs::path(o.out_dir);
   } else {
     out = o.out_dir.empty() ? fs::path("runs") / fs::path(o.case_path).stem() : fs::path(o.out_dir);
     if (io::CheckpointStore(out).latest())
       throw InputError("--out", out.string(),
                        "this folder already holds a run (it has checkpoints); continue it with "
-                       "--restart " + out.string() + " or choose another --out");
+                       "--restart " +
+                           out.string() + " or choose another --out");
   }
   fs::create_directories(out);
 
@@ -63,7 +65,8 @@ int run_command(const RunOptions& o) {
   Simulation sim(c, out, log);
   if (state_file) {
     sim.restore(*state_file);
-    log.info("restarted from " + state_file->string() + " at t = " + io::format_number(sim.time()) + " s");
+    log.info("restarted from " + state_file->string() + " at t = " + io::format_number(sim.time()) +
+             " s");
   }
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
@@ -86,7 +89,8 @@ int show_config_command(const std::string& path, const std::vector<std::string>&
     out << io::case_file_reference_markdown();
     return 0;
   }
-  const io::Case c = path.empty() ? io::read_case("", overrides) : io::read_case_file(path, overrides);
+  const io::Case c =
+      path.empty() ? io::read_case("", overrides) : io::read_case_file(path, overrides);
   out << io::to_toml(c);
   return 0;
 }

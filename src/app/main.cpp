@@ -14,7 +14,9 @@ int main(int argc, char** argv) {
 
   ibdem::app::RunOptions run;
   auto* run_cmd = app.add_subcommand("run", "Run a case");
-  run_cmd->add_option("case", run.case_path, "Case file (TOML)")->required()->check(CLI::ExistingFile);
+  run_cmd->add_option("case", run.case_path, "Case file (TOML)")
+      ->required()
+      ->check(CLI::ExistingFile);
   run_cmd->add_option("--out", run.out_dir, "Output folder (default: runs/<case name>)");
   run_cmd->add_option("--set", run.overrides, "Override a case key: key=value (repeatable)");
   run_cmd->add_option("--restart", run.restart_dir,
@@ -24,7 +26,9 @@ int main(int argc, char** argv) {
   std::string check_case;
   std::vector<std::string> check_overrides;
   auto* check_cmd = app.add_subcommand("check", "Validate a case and print its derived numbers");
-  check_cmd->add_option("case", check_case, "Case file (TOML)")->required()->check(CLI::ExistingFile);
+  check_cmd->add_option("case", check_case, "Case file (TOML)")
+      ->required()
+      ->check(CLI::ExistingFile);
   check_cmd->add_option("--set", check_overrides, "Override a case key: key=value (repeatable)");
 
   std::string show_case;
@@ -40,7 +44,8 @@ int main(int argc, char** argv) {
   try {
     if (*run_cmd) return ibdem::app::run_command(run);
     if (*check_cmd) return ibdem::app::check_file_command(check_case, check_overrides, std::cout);
-    if (*show_cmd) return ibdem::app::show_config_command(show_case, show_overrides, show_doc, std::cout);
+    if (*show_cmd)
+      return ibdem::app::show_config_command(show_case, show_overrides, show_doc, std::cout);
   } catch (const ibdem::InputError& e) {
     std::cerr << "ibdem: error in the case: " << e.what() << "\n";
     return 2;

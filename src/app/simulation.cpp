@@ -1,14 +1,14 @@
 #include "app/simulation.hpp"
 
+#include <unistd.h>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <unistd.h>
 
 #include "core/error.hpp"
 #include "io/checkpoint/archive.hpp"
-#include "io/column.hpp"
 #include "io/checkpoint/checkpoint_store.hpp"
+#include "io/column.hpp"
 #include "io/dump/lammps_dump_writer.hpp"
 #include "io/vtk/vtk_poly_data_writer.hpp"
 
@@ -23,21 +23,29 @@ std::atomic<bool> g_stop_requested{false};
 std::uint64_t steps_in(double interval, double dt, const char* key) {
   const double n = std::round(interval / dt);
   if (n < 1.0 || std::abs(n * dt - interval) > 1e-9 * std::max(interval, dt))
-    throw InputError(key, std::to_string(interval),
-                     "must be a whole number of fluid steps (time.fluid_step = " +
-                         std::to_string(dt) + " s)");
+    throw InputError(
+        key, std::to_string(interval),
+        "must be a whole number of fluid steps (time.fluid_step = " + std::to_string(dt) + " s)");
   return static_cast<std::uint64_t>(n);
 }
 
 // Series columns (docs/outputs.md).
-const std::vector<std::string> kSeriesHeader = {
-    "time",           "grains",          "requested",          "inserted",
-    "exited_outlet",  "exited_inlet",    "contacts_grain_grain", "contacts_grain_wall",
-    "grains_horizontal", "mean_speed_horizontal", "grains_vertical", "mean_speed_vertical",
-    "pressure_drop",  "kinetic_energy"};
-const std::vector<std::string> kExitsHeader = {"time", "id", "x",  "y",   "z",  "vx",
-                                               "vy",   "vz", "end", "insertion_time", "quadrant"};
-
+const std::vector<std::string> kSeriesHeader = {"time",
+                                                "grains",
+                                                "requested",
+                                                "inserted",
+                                                "exited_outlet",
+                                                "exited_inlet",
+                                                "contacts_grain_grain",
+                                                "contacts_grain_wall",
+                                                "grains_horizontal",
+                                                "mean_speed_horizontal",
+                                                "grains_vertical",
+                                                "mean_speed_vertical",
+                                                "pressure_drop",
+                                                "kinetic_energy"};
+const std::vector<std::string> kExitsHeader = {
+    "time", "id", "x", "y", "z", "vx", "vy", "vz", "end", "insertion_time", "quadrant"};
 
 }  // namespace
 
@@ -67,8 +75,8 @@ void Simulation::open_outputs(bool restarting, double t) {
     series_.emplace(io::CsvSeries::reopen(out_ / "series.csv", kSeriesHeader, t));
     // One row per exit counted in the checkpoint (exit times fall inside DEM sub-steps, so a
     // cut by time could disagree with the counters by a rounding of the clock).
-    exits_csv_.emplace(
-        io::CsvSeries::reopen_rows(out_ / "exits.csv", kExitsHeader, exited_outlet_ + exited_inlet_));
+    exits_csv_.emplace(io::CsvSeries::reopen_rows(out_ / "exits.csv", kExitsHeader,
+                                                  exited_outlet_ + exited_inlet_));
     particles_pvd_.emplace(io::PvdSeries::reload(out_ / "particles.pvd", t));
     contacts_pvd_.emplace(io::PvdSeries::reload(out_ / "contacts.pvd", t));
   } else {
@@ -136,7 +144,8 @@ void Simulation::restore(const fs::path& state_file) {
   if (!io::same_case(a, b))
     throw InputError("--restart", state_file.string(),
                      "the checkpoint was written by a different case (only time.end may change); "
-                     "compare " + (out_ / "case.toml").string() + " with the case given");
+                     "compare " +
+                         (out_ / "case.toml").string() + " with the case given");
   fluid_step_ = ar.read_value<std::uint64_t>("sim.fluid_step");
   exited_outlet_ = ar.read_value<std::uint64_t>("sim.exited_outlet");
   exited_inlet_ = ar.read_value<std::uint64_t>("sim.exited_inlet");
@@ -160,7 +169,10 @@ void Simulation::restore(const fs::path& state_file) {
 
 void Simulation::record_exits() {
   for (const auto& e : exits_) {
-    if (e.end == dem::PipeEnd::outlet) ++exited_outlet_; else ++exited_inlet_;
+    if (e.end == dem::PipeEnd::outlet)
+      ++exited_outlet_;
+    else
+      ++exited_inlet_;
     exits_csv_->append({e.time, e.id, e.x.x, e.x.y, e.x.z, e.v.x, e.v.y, e.v.z,
                         std::int64_t{e.end == dem::PipeEnd::outlet ? 1 : -1}, e.insertion_time,
                         std::int64_t{e.quadrant}});
@@ -180,8 +192,14 @@ void Simulation::write_output() {
   double s_h = 0, s_v = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const double speed = norm(p.v[i]);
-    if (p.x[i].x >= ar.horizontal[0] && p.x[i].x <= ar.horizontal[1]) { ++n_h; s_h += speed; }
-    if (p.x[i].z >= ar.vertical[0] && p.x[i].z <= ar.vertical[1]) { ++n_v; s_v += speed; }
+    if (p.x[i].x >= ar.horizontal[0] && p.x[i].x <= ar.horizontal[1]) {
+      ++n_h;
+      s_h += speed;
+    }
+    if (p.x[i].z >= ar.vertical[0] && p.x[i].z <= ar.vertical[1]) {
+      ++n_v;
+      s_v += speed;
+    }
   }
   const double nan = std::nan("");
   const auto counts = dem_->contact_counts();
@@ -189,8 +207,7 @@ void Simulation::write_output() {
   std::uint64_t achieved = inserter_ ? inserter_->achieved() : 0;
   series_->append({t, std::uint64_t{n}, requested, achieved, exited_outlet_, exited_inlet_,
                    std::uint64_t{counts.grain_grain}, std::uint64_t{counts.grain_wall}, n_h,
-                   n_h ? s_h / n_h : nan, n_v, n_v ? s_v / n_v : nan, nan,
-                   dem_->kinetic_energy()});
+                   n_h ? s_h / n_h : nan, n_v, n_v ? s_v / n_v : nan, nan, dem_->kinetic_energy()});
 
   const auto step = static_cast<std::int64_t>(fluid_step_);
   char name[64];

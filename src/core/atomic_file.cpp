@@ -27,7 +27,8 @@ void AtomicFile::commit() {
   out_.close();
   std::error_code ec;
   std::filesystem::rename(tmp_, path_, ec);
-  if (ec) throw Error("cannot rename " + tmp_.string() + " to " + path_.string() + ": " + ec.message());
+  if (ec)
+    throw Error("cannot rename " + tmp_.string() + " to " + path_.string() + ": " + ec.message());
   committed_ = true;
 }
 
