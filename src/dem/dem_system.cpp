@@ -529,18 +529,27 @@ std::size_t DemSystem::remove_ids(const std::vector<std::uint64_t>& ids) {
   return remove_where(remove_mask_);
 }
 
+// Every listed pair whose spheres overlap now: f(i, j, q, separation d, r_i + r_j, |d|^2).
+template <class F>
+void DemSystem::for_each_touching_pair(F&& f) const {
+  if (!list_valid_) return;
+  const NeighborList& nl = *list_;
+  for (std::size_t i = 0; i < nl.grain_count(); ++i) {
+    for (std::uint32_t q = nl.start[i]; q < nl.start[i + 1]; ++q) {
+      const std::uint32_t j = nl.nbr[q];
+      const Vec3 d = p_.x[i] - p_.x[j] + nl.shifts[nl.shift[q]];
+      const double cut = p_.radius[i] + p_.radius[j];
+      const double d2 = norm2(d);
+      if (d2 < cut * cut) f(i, j, q, d, cut, d2);
+    }
+  }
+}
+
 void DemSystem::contacts(std::vector<ContactInfo>& out) const {
   out.clear();
   const Particles& p = p_;
-  if (list_valid_) {
-    const NeighborList& nl = *list_;
-    for (std::size_t i = 0; i < nl.grain_count(); ++i) {
-      for (std::uint32_t q = nl.start[i]; q < nl.start[i + 1]; ++q) {
-        const std::uint32_t j = nl.nbr[q];
-        const Vec3 d = p.x[i] - p.x[j] + nl.shifts[nl.shift[q]];
-        const double cut = p.radius[i] + p.radius[j];
-        const double d2 = norm2(d);
-        if (d2 >= cut * cut) continue;
+  for_each_touching_pair(
+      [&](std::size_t i, std::uint32_t j, std::uint32_t q, const Vec3& d, double cut, double d2) {
         const double dist = std::sqrt(d2);
         ContactInfo c;
         c.kind = ContactKind::grain_grain;
@@ -552,9 +561,7 @@ void DemSystem::contacts(std::vector<ContactInfo>& out) const {
         c.tangential_force = pair_rec_[q].ft;
         c.normal_force = pair_rec_[q].fn * c.normal;
         out.push_back(c);
-      }
-    }
-  }
+      });
   const auto ws = static_cast<std::size_t>(p.wall_slots);
   for (std::size_t i = 0; i < wall_delta_.size() / std::max<std::size_t>(ws, 1); ++i) {
     for (std::size_t s = 0; s < ws; ++s) {
@@ -577,18 +584,8 @@ void DemSystem::contacts(std::vector<ContactInfo>& out) const {
 
 ContactCounts DemSystem::contact_counts() const {
   ContactCounts cc;
-  const Particles& p = p_;
-  if (list_valid_) {
-    const NeighborList& nl = *list_;
-    for (std::size_t i = 0; i < nl.grain_count(); ++i) {
-      for (std::uint32_t q = nl.start[i]; q < nl.start[i + 1]; ++q) {
-        const std::uint32_t j = nl.nbr[q];
-        const Vec3 d = p.x[i] - p.x[j] + nl.shifts[nl.shift[q]];
-        const double cut = p.radius[i] + p.radius[j];
-        if (norm2(d) < cut * cut) ++cc.grain_grain;
-      }
-    }
-  }
+  for_each_touching_pair([&](std::size_t, std::uint32_t, std::uint32_t, const Vec3&, double,
+                             double) { ++cc.grain_grain; });
   for (double dl : wall_delta_) cc.grain_wall += dl > 0.0 ? 1 : 0;
   return cc;
 }

@@ -191,6 +191,8 @@ class DemSystem {
 
  private:
   void rebuild();
+  template <class F>
+  void for_each_touching_pair(F&& f) const;
   void build_from_reference();
   void detach_history();
   void compute_forces(double dt);
