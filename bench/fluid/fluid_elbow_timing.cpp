@@ -107,27 +107,26 @@ ByteModel bytes(const Counts& n) {
   // right side (3 velocities read, b stored), correction (u_c RMW, phi), p += phi, and the
   // divergence check after the step (3 velocities).
   b.projection_other = n.cells * (24 + 16) + n.faces * (16 + 8) + n.cells * (16 + 8) + n.cells * 24;
-  const double stencil = 8 + 1 + 16 + 32 * n.irregular / n.cells;  // x, flag, y; a_x,a_y,a_z,diag
+  // x, y (stored); a general cell also reads its 8 packed coefficients (multigrid.cpp, Stencil)
+  const double stencil = 8 + 16 + 64 * n.irregular / n.cells;
   // zero_outside over the whole box (flag read, non-fluid entries stored), b -> z copy, norm,
   // r = A x, r = z - r, norm.
   b.pcg_setup = n.box * 1 + (n.box - n.cells) * 16 + n.cells * (24 + 8 + stencil + 24 + 8);
   // V-cycle on a level, in single precision (4-byte x, b, coefficients; multigrid.hpp): 4
-  // red-black sweeps = 8 half passes over x (RMW), b, the flag (and the four coefficient arrays
-  // at irregular cells); the residual fused with the restriction (x, b, flags, coefficients read
-  // once; coarse b stored, 1/8); prolongation (x RMW, coarse x read). On the finest level the
-  // first half pass is fused with the copy of the right side (r read, b and x stored): 7 half
-  // passes plus that pass.
+  // red-black sweeps = 8 half passes over x (RMW), b (and the 32 B of packed coefficients of
+  // a general cell: half of them are used per pass, but they share the 64-byte lines); the
+  // residual (x, b read, r stored), its restriction (r read; coarse b stored, 1/8);
+  // prolongation (x RMW, coarse x read). On the finest level the first half pass is fused with
+  // the copy of the right side (r read, b and x stored): 7 half passes plus that pass.
   const double irr0 = n.irregular / n.cells;
-  auto half_pass = [](double irr) { return 8 + 4 + 1 + 16 * irr; };
-  auto transfers = [](double irr) { return (4 + 4 + 2 + 16 * irr) + 8 / 8.0 + 8 + 4 / 8.0; };
-  b.vcycle_fine =
-      n.cells * (7 * half_pass(irr0) + transfers(irr0) + (8 + 8 + 8 + 1 + 16 * irr0));
+  auto half_pass = [](double irr) { return 8 + 4 + 32 * irr; };
+  auto transfers = [](double irr) { return (4 + 4 + 8 + 32 * irr) + 4 + 8 / 8.0 + 8 + 4 / 8.0; };
+  b.vcycle_fine = n.cells * (7 * half_pass(irr0) + transfers(irr0) + (8 + 8 + 8 + 32 * irr0));
   b.vcycle_coarse = n.coarse_cells * (8 * half_pass(0.5) + transfers(0.5) + 8);  // + zeroing x
   // per iteration, in double: q = A p with p.q (stencil), x += a p, r -= a q with ||r||^2
   // (x RMW, p, r RMW, q), r.z with z = x_f / scale read from the V-cycle's float x (r, x_f),
   // p = z + beta p (x_f, p RMW).
-  b.per_iteration =
-      n.cells * (stencil + 48 + 12 + 20) + b.vcycle_fine + b.vcycle_coarse;
+  b.per_iteration = n.cells * (stencil + 48 + 12 + 20) + b.vcycle_fine + b.vcycle_coarse;
   return b;
 }
 

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "core/error.hpp"
 #include "grid/halo.hpp"
@@ -19,6 +20,8 @@ namespace {
 
 constexpr auto kFluid = static_cast<std::int8_t>(CellState::kFluid);
 constexpr auto kOutflowGhost = static_cast<std::int8_t>(CellState::kOutflowGhost);
+using Segment = StencilSegment;
+constexpr std::ptrdiff_t kPacked = 8;  // packed coefficients a general cell
 
 /// Mark the ghost cells beyond inflow and outflow box faces (interior range of the other axes).
 void mark_box_ghosts(const grid::Grid& g, std::vector<std::int8_t>& cell) {
@@ -43,26 +46,44 @@ void mark_box_ghosts(const grid::Grid& g, std::vector<std::int8_t>& cell) {
     }
 }
 
-/// The seven-point stencil of one level in precision T: the coefficient arrays, the regular-cell
-/// flags and the coefficient of a fully open face.
+/// The seven-point stencil of one level in precision T, by segments (see Multigrid::Segment): a
+/// plain segment takes (A x)_c = ao (sum of the six neighbours - 6 x_c) without reading any
+/// coefficient; a general one reads its cells' packed coefficients k (kPacked per cell:
+/// west, east, south, north, bottom, top, diagonal, 1 / diagonal) in cell order. The plain rows
+/// are branch-free, contiguous loops, and the general cells (14 % at the paper's elbow, h = 1 mm)
+/// read one contiguous stream instead of eight box-sized arrays at scattered places.
 template <class T>
 struct Stencil {
-  const T *ax, *ay, *az, *dg;
-  const std::uint8_t* reg;
+  const Segment* seg;
+  const std::int32_t* run_seg;  // segments of run r: [run_seg[r], run_seg[r + 1])
+  const T* k;                   // packed coefficients
   T ao;
   std::ptrdiff_t sy, sz;
-  T h2_6;  // 1 / (6 ao): the Gauss-Seidel weight of b at a regular cell (0 if not isotropic)
+  T h2_6;  // 1 / (6 ao): the Gauss-Seidel weight of b at a plain cell (0 if not isotropic)
 
-  /// (A x)_c
-  T apply(const T* x, std::ptrdiff_t c) const {
-    if (reg[c])
-      return ao *
-             (x[c - 1] + x[c + 1] + x[c - sy] + x[c + sy] + x[c - sz] + x[c + sz] - T(6) * x[c]);
-    return off_diagonal(x, c) - dg[c] * x[c];
+  T plain(const T* x, std::ptrdiff_t c) const {
+    return ao * (x[c - 1] + x[c + 1] + x[c - sy] + x[c + sy] + x[c - sz] + x[c + sz] - T(6) * x[c]);
   }
-  T off_diagonal(const T* x, std::ptrdiff_t c) const {
-    return ax[c] * x[c - 1] + ax[c + 1] * x[c + 1] + ay[c] * x[c - sy] + ay[c + sy] * x[c + sy] +
-           az[c] * x[c - sz] + az[c + sz] * x[c + sz];
+  T off_diagonal(const T* x, std::ptrdiff_t c, const T* kc) const {
+    return kc[0] * x[c - 1] + kc[1] * x[c + 1] + kc[2] * x[c - sy] + kc[3] * x[c + sy] +
+           kc[4] * x[c - sz] + kc[5] * x[c + sz];
+  }
+  T general(const T* x, std::ptrdiff_t c, const T* kc) const {
+    return off_diagonal(x, c, kc) - kc[6] * x[c];
+  }
+  /// y = A x on the cells of run r; each (A x)_c is also handed to f(c, (A x)_c).
+  template <class F>
+  void apply_run(std::ptrdiff_t r, const T* x, F&& f) const {
+    for (std::int32_t s = run_seg[r]; s < run_seg[r + 1]; ++s) {
+      const Segment g = seg[s];
+      const std::ptrdiff_t e = g.begin + g.count;
+      if (g.packed < 0) {
+        for (std::ptrdiff_t c = g.begin; c < e; ++c) f(c, plain(x, c));
+      } else {
+        const T* kc = k + kPacked * static_cast<std::ptrdiff_t>(g.packed);
+        for (std::ptrdiff_t c = g.begin; c < e; ++c, kc += kPacked) f(c, general(x, c, kc));
+      }
+    }
   }
 };
 
@@ -70,18 +91,20 @@ struct Stencil {
 template <class Lv>
 Stencil<double> double_stencil(const Lv& lv) {
   const Layout& L = lv.grid.layout();
-  return {lv.a[0].data(), lv.a[1].data(),    lv.a[2].data(),
-          lv.diag.data(), lv.regular.data(), lv.a_open,
-          L.stride[1],    L.stride[2],       lv.a_open > 0 ? 1.0 / lv.a_open / 6.0 : 0.0};
+  return {lv.segs.data(),
+          lv.run_segs.data(),
+          lv.dcoef.data(),
+          lv.a_open,
+          L.stride[1],
+          L.stride[2],
+          lv.a_open > 0 ? 1.0 / lv.a_open / 6.0 : 0.0};
 }
 template <class Lv>
 Stencil<float> float_stencil(const Lv& lv) {
   const Layout& L = lv.grid.layout();
-  return {lv.fa[0].data(),
-          lv.fa[1].data(),
-          lv.fa[2].data(),
-          lv.fdiag.data(),
-          lv.regular.data(),
+  return {lv.segs.data(),
+          lv.run_segs.data(),
+          lv.fcoef.data(),
           static_cast<float>(lv.a_open),
           L.stride[1],
           L.stride[2],
@@ -90,13 +113,10 @@ Stencil<float> float_stencil(const Lv& lv) {
 
 /// y = A x over the runs (x's periodic ghosts must be current).
 template <class T>
-void apply_runs(const std::vector<RowRun>& runs, const Stencil<T>& st, const T* x, T* y) {
-  const auto nruns = static_cast<std::ptrdiff_t>(runs.size());
+void apply_runs(std::ptrdiff_t nruns, const Stencil<T>& st, const T* x, T* y) {
 #pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t r = 0; r < nruns; ++r) {
-    const RowRun run = runs[r];
-    for (std::ptrdiff_t c = run.begin; c < run.begin + run.count; ++c) y[c] = st.apply(x, c);
-  }
+  for (std::ptrdiff_t r = 0; r < nruns; ++r)
+    st.apply_run(r, x, [y](std::ptrdiff_t c, T v) { y[c] = v; });
 }
 
 template <class T>
@@ -237,30 +257,43 @@ void Multigrid::finish_level(Level& lv) {
       lv.cell[idx] = static_cast<std::int8_t>(CellState::kSolid);
   lv.runs = grid::make_runs(
       L, L.n, [](std::int8_t s) { return s == kFluid; }, lv.cell.data());
-  // Regular cells (isotropic level, all six faces fully open, no Dirichlet face) take the plain
-  // seven-point stencil without reading the coefficient arrays.
+  // Plain cells (isotropic level, all six faces fully open, no Dirichlet face) take the plain
+  // seven-point stencil without reading coefficients; the others' are packed (Stencil above).
   const Spacing& hs = spacing_.back();
   lv.a_open = (hs[0] == hs[1] && hs[1] == hs[2]) ? 1.0 / (hs[0] * hs[0]) : 0.0;
-  lv.regular.assign(L.size, 0);
-  if (lv.a_open > 0) {
-    auto full = [&](double a) { return std::abs(a - lv.a_open) <= 1e-14 * lv.a_open; };
-    for (std::size_t idx = 0; idx < L.size; ++idx) {
-      if (lv.cell[idx] != kFluid) continue;
-      bool reg = full(lv.diag[idx] / 6.0);
-      for (int c = 0; c < 3 && reg; ++c) {
-        const std::ptrdiff_t st = L.stride[c];
-        const auto i = static_cast<std::ptrdiff_t>(idx);
-        reg = full(lv.a[c][idx]) && full(lv.a[c][static_cast<std::size_t>(i + st)]) &&
-              lv.cell[static_cast<std::size_t>(i - st)] != kOutflowGhost &&
-              lv.cell[static_cast<std::size_t>(i + st)] != kOutflowGhost;
-      }
-      lv.regular[idx] = reg ? 1 : 0;
+  auto full = [&](double a) { return std::abs(a - lv.a_open) <= 1e-14 * lv.a_open; };
+  auto plain = [&](std::ptrdiff_t idx) {
+    if (lv.a_open <= 0 || !full(lv.diag[idx] / 6.0)) return false;
+    for (int c = 0; c < 3; ++c) {
+      const std::ptrdiff_t st = L.stride[c];
+      if (!full(lv.a[c][idx]) || !full(lv.a[c][idx + st]) || lv.cell[idx - st] == kOutflowGhost ||
+          lv.cell[idx + st] == kOutflowGhost)
+        return false;
     }
+    return true;
+  };
+  lv.segs.clear();
+  lv.dcoef.clear();
+  lv.run_segs.assign(1, 0);
+  const std::ptrdiff_t sy = L.stride[1], sz = L.stride[2];
+  for (const RowRun& run : lv.runs) {
+    for (std::ptrdiff_t c = run.begin; c < run.begin + run.count; ++c) {
+      const bool p = plain(c);
+      if (lv.segs.size() == static_cast<std::size_t>(lv.run_segs.back()) ||
+          (lv.segs.back().packed < 0) != p)
+        lv.segs.push_back({c, 0, p ? -1 : static_cast<int>(lv.dcoef.size() / kPacked)});
+      ++lv.segs.back().count;
+      if (!p)
+        lv.dcoef.insert(lv.dcoef.end(),
+                        {lv.a[0][c], lv.a[0][c + 1], lv.a[1][c], lv.a[1][c + sy], lv.a[2][c],
+                         lv.a[2][c + sz], lv.diag[c], 1.0 / lv.diag[c]});
+    }
+    lv.run_segs.push_back(static_cast<std::int32_t>(lv.segs.size()));
   }
-  for (int c = 0; c < 3; ++c) lv.fa[c].assign(lv.a[c].begin(), lv.a[c].end());
-  lv.fdiag.assign(lv.diag.begin(), lv.diag.end());
+  lv.fcoef.assign(lv.dcoef.begin(), lv.dcoef.end());
   lv.x.assign(L.size, 0.0f);
   lv.b.assign(L.size, 0.0f);
+  lv.r.assign(L.size, 0.0f);
 }
 
 // Sums over the fluid cells are taken in fixed blocks of runs (the blocks depend on the mask
@@ -280,7 +313,12 @@ double Multigrid::blocked_sum(const Level& lv, F&& row_sum) const {
   for (std::ptrdiff_t blk = 0; blk < nblocks; ++blk) {
     double s = 0.0;
     const std::ptrdiff_t end = std::min(nruns, (blk + 1) * kRunsPerBlock);
-    for (std::ptrdiff_t r = blk * kRunsPerBlock; r < end; ++r) s += row_sum(lv.runs[r]);
+    for (std::ptrdiff_t r = blk * kRunsPerBlock; r < end; ++r) {
+      if constexpr (std::is_invocable_v<F, std::ptrdiff_t>)
+        s += row_sum(r);  // by index (the stencil's segments)
+      else
+        s += row_sum(lv.runs[r]);
+    }
     part[blk] = s;
   }
   double total = 0.0;
@@ -316,6 +354,7 @@ void Multigrid::level_remove_mean(const Level& lv, double* x) const {
 void Multigrid::smooth(Level& lv, int color_first, int sweeps, bool first_half_done) {
   const Stencil<float> st = float_stencil(lv);
   const auto omega = static_cast<float>(options_.relaxation);
+  const float sixth = 1.0f / 6.0f;
   float* x = lv.x.data();
   const float* b = lv.b.data();
   const std::ptrdiff_t sy = st.sy, sz = st.sz;
@@ -327,14 +366,27 @@ void Multigrid::smooth(Level& lv, int color_first, int sweeps, bool first_half_d
 #pragma omp parallel for schedule(static)
       for (std::ptrdiff_t r = 0; r < nruns; ++r) {
         const RowRun run = lv.runs[r];
-        const int start = ((run.i + run.j + run.k) & 1) == color ? 0 : 1;
-        for (std::ptrdiff_t c = run.begin + start; c < run.begin + run.count; c += 2) {
-          const float gs =
-              st.reg[c]
-                  ? (x[c - 1] + x[c + 1] + x[c - sy] + x[c + sy] + x[c - sz] + x[c + sz]) / 6.0f -
-                        st.h2_6 * b[c]
-                  : (st.off_diagonal(x, c) - b[c]) / st.dg[c];
-          x[c] += omega * (gs - x[c]);
+        // parity of the run's first cell, then of each segment's (cells of one colour: stride 2;
+        // their neighbours are all of the other colour, so the loops carry no dependence)
+        const int parity = (run.i + run.j + run.k) & 1;
+        for (std::int32_t s = st.run_seg[r]; s < st.run_seg[r + 1]; ++s) {
+          const Segment g = st.seg[s];
+          const std::ptrdiff_t start = ((parity + (g.begin - run.begin)) & 1) == color ? 0 : 1;
+          const std::ptrdiff_t e = g.begin + g.count;
+          if (g.packed < 0) {
+            for (std::ptrdiff_t c = g.begin + start; c < e; c += 2) {
+              const float gs =
+                  (x[c - 1] + x[c + 1] + x[c - sy] + x[c + sy] + x[c - sz] + x[c + sz]) * sixth -
+                  st.h2_6 * b[c];
+              x[c] += omega * (gs - x[c]);
+            }
+          } else {
+            const float* kc = st.k + kPacked * (g.packed + start);
+            for (std::ptrdiff_t c = g.begin + start; c < e; c += 2, kc += 2 * kPacked) {
+              const float gs = (st.off_diagonal(x, c, kc) - b[c]) * kc[7];
+              x[c] += omega * (gs - x[c]);
+            }
+          }
         }
       }
     }
@@ -342,8 +394,7 @@ void Multigrid::smooth(Level& lv, int color_first, int sweeps, bool first_half_d
 }
 
 void Multigrid::restrict_residual(Level& fine, Level& coarse) {
-  // coarse b = mean over the children of the fine residual b - A x, computed where it is
-  // summed (the residual is not stored: one pass over the fine level instead of two).
+  // fine r = b - A x (fluid cells; r stays 0 elsewhere), then coarse b = the children's mean.
   const Layout& F = fine.grid.layout();
   const std::array<int, 3> f3 = coarse.factor;
   const float w = 1.0f / static_cast<float>(f3[0] * f3[1] * f3[2]);
@@ -351,8 +402,11 @@ void Multigrid::restrict_residual(Level& fine, Level& coarse) {
   grid::fill_periodic_halo(fine.grid, fine.x.data());
   const float* x = fine.x.data();
   const float* fb = fine.b.data();
-  const std::int8_t* cell = fine.cell.data();
-  auto r = [&](std::ptrdiff_t f) { return cell[f] == kFluid ? fb[f] - st.apply(x, f) : 0.0f; };
+  float* res = fine.r.data();
+  const auto nfine = static_cast<std::ptrdiff_t>(fine.runs.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t q = 0; q < nfine; ++q)
+    st.apply_run(q, x, [=](std::ptrdiff_t c, float ax) { res[c] = fb[c] - ax; });
   float* b = coarse.b.data();
   const auto nruns = static_cast<std::ptrdiff_t>(coarse.runs.size());
 #pragma omp parallel for schedule(static)
@@ -360,12 +414,12 @@ void Multigrid::restrict_residual(Level& fine, Level& coarse) {
     const RowRun run = coarse.runs[q];
     const Index3 p{run.i, run.j, run.k};
     for (int m = 0; m < run.count; ++m) {
-      float s = 0.0f;  // mean of the children; non-fluid fine cells have r = 0
+      float s = 0.0f;
       for (int dk = 0; dk < f3[2]; ++dk)
         for (int dj = 0; dj < f3[1]; ++dj) {
           const std::ptrdiff_t f = F.index(f3[0] * (p.i + m), f3[1] * p.j + dj, f3[2] * p.k + dk);
-          s += r(f);
-          if (f3[0] == 2) s += r(f + 1);
+          s += res[f];
+          if (f3[0] == 2) s += res[f + 1];
         }
       b[run.begin + m] = w * s;
     }
@@ -413,7 +467,7 @@ void Multigrid::coarse_solve(Level& lv) {
   const int max_iter = bnorm > 0.0 ? static_cast<int>(4 * n + 50) : 0;  // b = 0: x = 0
   for (int it = 0; it < max_iter; ++it) {
     grid::fill_periodic_halo(lv.grid, p.data());
-    apply_runs(lv.runs, st, p.data(), q.data());
+    apply_runs(static_cast<std::ptrdiff_t>(lv.runs.size()), st, p.data(), q.data());
     const double pq = level_dot(lv, p.data(), q.data());
     if (pq == 0.0) break;
     const double alpha = rz / pq;
@@ -469,13 +523,16 @@ void Multigrid::cycle_on(const grid::Field& r, double scale) {
   for (std::ptrdiff_t q = 0; q < nruns; ++q) {
     const RowRun run = lv.runs[q];
     const std::ptrdiff_t red = ((run.i + run.j + run.k) & 1) == 0 ? 0 : 1;
-    for (std::ptrdiff_t c = run.begin; c < run.begin + run.count; ++c) {
-      const auto bc = static_cast<float>(scale * rr[c]);
-      b[c] = bc;
-      // entries outside the fluid are never written: they stay 0
-      x[c] = fuse && ((c - run.begin) & 1) == red
-                 ? omega * ((0.0f - (st.reg[c] ? st.h2_6 * bc : bc / st.dg[c])))
-                 : 0.0f;
+    for (std::int32_t s = st.run_seg[q]; s < st.run_seg[q + 1]; ++s) {
+      const Segment g = st.seg[s];
+      const float* kc = g.packed < 0 ? nullptr : st.k + kPacked * g.packed;
+      for (std::ptrdiff_t c = g.begin; c < g.begin + g.count; ++c) {
+        const auto bc = static_cast<float>(scale * rr[c]);
+        b[c] = bc;
+        // entries outside the fluid are never written: they stay 0
+        const float inv_diag = kc ? kc[kPacked * (c - g.begin) + 7] : st.h2_6;
+        x[c] = fuse && ((c - run.begin) & 1) == red ? omega * (0.0f - inv_diag * bc) : 0.0f;
+      }
     }
   }
   cycle(0, fuse);
@@ -499,7 +556,7 @@ void Multigrid::vcycle(const grid::Field& r, grid::Field& e, double scale) {
 void Multigrid::apply(grid::Field& x, grid::Field& y) const {
   const Level& lv = levels_[0];
   grid::fill_periodic_halo(lv.grid, x.data());
-  apply_runs(lv.runs, double_stencil(lv), x.data(), y.data());
+  apply_runs(static_cast<std::ptrdiff_t>(lv.runs.size()), double_stencil(lv), x.data(), y.data());
 }
 
 double Multigrid::apply_dot(grid::Field& x, grid::Field& y) const {
@@ -508,12 +565,12 @@ double Multigrid::apply_dot(grid::Field& x, grid::Field& y) const {
   const Stencil<double> st = double_stencil(lv);
   const double* xx = x.data();
   double* yy = y.data();
-  return blocked_sum(lv, [&](const RowRun& run) {
+  return blocked_sum(lv, [&](std::ptrdiff_t r) {
     double s = 0.0;
-    for (std::ptrdiff_t c = run.begin; c < run.begin + run.count; ++c) {
-      yy[c] = st.apply(xx, c);
-      s += xx[c] * yy[c];
-    }
+    st.apply_run(r, xx, [&](std::ptrdiff_t c, double v) {
+      yy[c] = v;
+      s += xx[c] * v;
+    });
     return s;
   });
 }

@@ -32,14 +32,22 @@
 namespace ibdem::fluid {
 
 struct MultigridOptions {
-  int pre_smooth = 2;       // red-black Gauss-Seidel sweeps before the coarse correction
-  int post_smooth = 2;      // and after it
+  int pre_smooth = 2;   // red-black Gauss-Seidel sweeps before the coarse correction
+  int post_smooth = 2;  // and after it
   // Over-relaxation factor omega of the red-black sweeps (SOR). Over-relaxed red-black smoothing
   // damps the high frequencies of the 3-D seven-point Laplacian better than omega = 1 (Yavneh,
   // SIAM J. Sci. Comput. 17 (1996) 180); on the paper's elbow at h = 1 mm 1.15 takes MG-PCG from 6
   // to 5 iterations per step at 1e-8 (bench/fluid/fluid_elbow_timing, docs/performance.md).
   double relaxation = 1.15;
-  int max_levels = 12;      // cap on the number of levels (1 = smoother + coarse solver only)
+  int max_levels = 12;  // cap on the number of levels (1 = smoother + coarse solver only)
+};
+
+/// A stretch of consecutive fluid cells of one row whose pressure stencil is of one kind: plain
+/// seven-point (packed < 0) or general, with its coefficients packed from entry packed on.
+struct StencilSegment {
+  std::ptrdiff_t begin = 0;  // linear index of the first cell
+  int count = 0;
+  int packed = -1;  // index of the first cell in the packed coefficients; -1: plain
 };
 
 struct SolveReport {
@@ -83,13 +91,17 @@ class Multigrid {
     std::array<std::vector<double>, 3> a;  // open fraction of the low face of each cell
     std::vector<double> diag;              // sum of a (x2 toward outflow ghosts)
     std::vector<grid::RowRun> runs;        // fluid cells
-    // single-precision copies of a and diag, and the V-cycle's unknown and right side
-    std::array<std::vector<float>, 3> fa;
-    std::vector<float> fdiag;
-    std::vector<float> x, b;
     double inv_h2 = 0.0;
-    double a_open = 0.0;                 // coefficient of a fully open face (isotropic level)
-    std::vector<std::uint8_t> regular;   // 1: plain seven-point stencil with a_open
+    double a_open = 0.0;  // coefficient of a fully open face (isotropic level)
+    // The stencil by segments: the runs cut where a cell changes between plain (isotropic level,
+    // all six faces fully open, no Dirichlet face: a_open and no coefficient read) and general;
+    // the general cells' coefficients packed in cell order (8 a cell, in double and in float).
+    std::vector<StencilSegment> segs;
+    std::vector<std::int32_t> run_segs;  // segments of run r: [run_segs[r], run_segs[r + 1])
+    std::vector<double> dcoef;
+    std::vector<float> fcoef;
+    // the V-cycle's unknown, right side and residual (single precision)
+    std::vector<float> x, b, r;
     std::array<int, 3> factor{1, 1, 1};  // coarsening factor from the finer level, per axis
   };
   using Spacing = std::array<double, 3>;
