@@ -26,6 +26,7 @@
 #        OUT (docs/bench/fluid_vs_pisofoam.csv)
 # Writes docs/bench/fluid_vs_pisofoam.csv and prints medians and the ratio.
 set -euo pipefail
+caller=$PWD  # a relative OUT is the caller's
 root=$(cd "$(dirname "$0")/../.." && pwd)
 peer=$(cd "${1:-$root/../shared/peers/openfoam-elbow}" && pwd)
 build=$(cd "${2:-$root/build}" && pwd)
@@ -79,7 +80,7 @@ if /usr/bin/python3 -c "import sys; sys.exit(0 if $spinup > 0 else 1)"; then
   ib_warm=$(/usr/bin/python3 -c "print(round($spinup / 1e-3) + $warm)")
 fi
 out="${OUT:-$root/docs/bench/fluid_vs_pisofoam.csv}"
-case "$out" in /*) ;; *) out="$PWD/$out" ;; esac  # the script changes folder below
+case "$out" in /*) ;; *) out="$caller/$out" ;; esac
 mkdir -p "$(dirname "$out")"
 echo "date,machine,code,cells,steps,seconds,cell_updates_per_s,round,warm,spinup_s,cpu_seconds,cpu_cell_updates_per_s,p_iters_per_step,load1" > "$out"
 machine="$(nproc) cores; $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
