@@ -283,10 +283,14 @@ def main():
       "docs/analysis.md), last frame (t = 10 s): grains in the elbow (the bend ± 0.5 D of arc "
       "length); settled = |v| < 0.005 m/s for 0.5 s; the speed and the order q6 (FCC 0.575, HCP "
       "0.485; crystal-like: ≥ 6 neighbours within 1.2 d and q6 ≥ 0.45) of *all* elbow grains; "
-      "grains inserted in t ≤ 5 s still in the bend (trajectories).\n")
+      "grains inserted in t ≤ 5 s still in the bend (trajectories); over the last 3 s, the "
+      "fraction of the elbow's grains still in it at the end and their median drift along the "
+      "pipe (a resting lattice: 1 and 0), and the roll ratio, median of ‖ω‖ r / ‖v‖ (1 "
+      "rolling, 0 sliding).\n")
     w("| case | grains in the elbow | settled | median speed (m/s) | 10th pct (m/s) | mean q6 | "
-      "crystal-like fraction | grains of t ≤ 5 s in the bend |")
-    w("|" + "---|" * 8)
+      "crystal-like fraction | grains of t ≤ 5 s in the bend | kept over 3 s | drift (m/s) | "
+      "roll ratio ωr/v |")
+    w("|" + "---|" * 11)
     for case, *_ in PAPER_TABLE3:
         r = cases[case]
         if not r.summary:
@@ -299,7 +303,9 @@ def main():
         w(f"| {case} | {fmt(n_el, 4)} | {fmt(g('settled_elbow_end'), 4)} | "
           f"{fmt(g('elbow_speed_median_end'), 3)} | {fmt(g('elbow_speed_p10_end'), 3)} | "
           f"{fmt(g('elbow_mean_q6_end'), 3)} | {fmt(g('elbow_fraction_crystal_end'), 3)} | "
-          f"{fmt(r.value('trajectories', 'marked_in_bend'), 4)} |")
+          f"{fmt(r.value('trajectories', 'marked_in_bend'), 4)} | "
+          f"{fmt(g('elbow_kept_fraction'), 2)} | {fmt(g('elbow_drift_speed_median'), 2)} | "
+          f"{fmt(g('elbow_roll_ratio_median_end'), 2)} |")
     w("")
 
     # (2) Gamma_max ------------------------------------------------------------------------------

@@ -29,7 +29,10 @@ Definitions (all per particle output time t):
 
 Outputs: settled.csv (time, grains_elbow, settled_elbow, settled_pipe, mean_z_gg, mean_z,
 max_z_gg, mean_neighbours, mean_q6, fraction_z_ge6, fraction_crystal; the means and fractions
-are over the settled grains in the elbow, nan when there are none), settled_summary.csv,
+are over the settled grains in the elbow, nan when there are none; then over the whole elbow bed:
+elbow_speed_median, elbow_speed_p10, elbow_mean_q6, elbow_fraction_crystal,
+elbow_roll_ratio_median = |omega| r / |v|), settled_summary.csv (also the bed's drift speed
+along the pipe over the last --drift-window s),
 settled.png.
 """
 import os
@@ -111,7 +114,34 @@ def settled_elbow_flags(run, frames, v_settle=0.005, t_settle=0.5, margin=None):
     return out, (lo, hi)
 
 
-def run(run, out, v_settle=0.005, t_settle=0.5, margin=None, r_cut=1.2):
+def bed_drift(run, frames, lo, hi, window):
+    """How the elbow bed moved over the last `window` seconds: of the grains in the elbow
+    [lo, hi] at its start, the fraction still there at its end, and the median arc-length drift
+    speed of those that stayed (and the count at the start, and the start time). A resting
+    lattice keeps ~all its grains and drifts ~0; a bed that slides or creeps on loses grains
+    and drifts at its speed, which an instantaneous speed cannot tell (a grain can jiggle in
+    place, and grains crossing the region are fast)."""
+    if not frames:
+        return np.nan, np.nan, 0, np.nan
+    end = frames[-1]
+    start = min(frames, key=lambda f: abs(f.time - (end.time - window)))
+    if end.time - start.time <= 0 or not start.n:
+        return np.nan, np.nan, 0, start.time
+    s0, _, _ = run.pipe.locate(start.x)
+    at_end = {g: i for i, g in enumerate(end.id.tolist())}
+    s1_all = run.pipe.locate(end.x)[0] if end.n else np.zeros(0)
+    pick = [i for i, g in enumerate(start.id.tolist()) if lo <= s0[i] <= hi]
+    if not pick:
+        return np.nan, np.nan, 0, start.time
+    kept = [i for i in pick if start.id[i] in at_end and lo <= s1_all[at_end[start.id[i]]] <= hi]
+    drift = np.nan
+    if kept:
+        s1 = s1_all[[at_end[start.id[i]] for i in kept]]
+        drift = float(np.median((s1 - s0[kept]) / (end.time - start.time)))
+    return len(kept) / len(pick), drift, len(pick), start.time
+
+
+def run(run, out, v_settle=0.005, t_settle=0.5, margin=None, r_cut=1.2, drift_window=3.0):
     frames = run.particle_frames()
     cmap = {c.step: c for c in run.contact_frames()}
     d = run.grain_diameter
@@ -138,15 +168,19 @@ def run(run, out, v_settle=0.005, t_settle=0.5, margin=None, r_cut=1.2):
         if len(ee):
             q, nb = q6_local(fr.x, ee, r_cut * d)
             ok = nb >= 4
+            # rolling (|omega| r = |v|) or sliding (|omega| r << |v|)
+            roll = (np.linalg.norm(fr.omega[ee], axis=1) * fr.radius[ee] /
+                    np.maximum(spd[ee], 1e-12)) if fr.omega is not None else np.full(len(ee), np.nan)
             row += [float(np.median(spd[ee])), float(np.percentile(spd[ee], 10)),
                     q[ok].mean() if ok.any() else np.nan,
-                    ((nb >= 6) & (q >= 0.45)).mean()]
+                    ((nb >= 6) & (q >= 0.45)).mean(), float(np.median(roll))]
         else:
-            row += [np.nan] * 4
+            row += [np.nan] * 5
         rows.append(row)
     header = ["time", "grains_elbow", "settled_elbow", "settled_pipe", "mean_z_gg", "mean_z",
               "max_z_gg", "mean_neighbours", "mean_q6", "fraction_z_ge6", "fraction_crystal",
-              "elbow_speed_median", "elbow_speed_p10", "elbow_mean_q6", "elbow_fraction_crystal"]
+              "elbow_speed_median", "elbow_speed_p10", "elbow_mean_q6", "elbow_fraction_crystal",
+              "elbow_roll_ratio_median"]
     ir.write_csv(os.path.join(out, NAME + ".csv"), header, rows)
     a = np.array(rows, float).reshape(-1, len(header))
     last = a[-1] if len(a) else np.full(len(header), np.nan)
@@ -167,6 +201,16 @@ def run(run, out, v_settle=0.005, t_settle=0.5, margin=None, r_cut=1.2):
          "mean q6 of all grains in the elbow (N_b >= 4), last frame"),
         ("elbow_fraction_crystal_end", last[14], "-",
          "fraction of all elbow grains with N_b >= 6 and q6 >= 0.45, last frame"),
+    ]
+    kept, drift, n_drift, t0 = bed_drift(run, frames, lo, hi, drift_window)
+    summary += [
+        ("elbow_roll_ratio_median_end", last[15], "-",
+         "median |omega| r / |v| of the elbow grains, last frame (1 rolling, 0 sliding)"),
+        ("elbow_kept_fraction", kept, "-",
+         f"of the {n_drift} grains in the elbow at t = {t0:.6g} s, the fraction still there "
+         f"{drift_window} s later (a resting lattice: ~1)"),
+        ("elbow_drift_speed_median", drift, "m/s",
+         "median arc-length drift (s_end - s_start) / T of those kept (a resting lattice: ~0)"),
     ]
     ir.write_summary(os.path.join(out, NAME + "_summary.csv"), summary)
 
@@ -213,6 +257,8 @@ def _args(ap):
     ap.add_argument("--t-settle", type=float, default=0.5, help="settled duration (s)")
     ap.add_argument("--margin", type=float, default=None,
                     help="elbow region: bend +- this arc length (m, default 0.5 D)")
+    ap.add_argument("--drift-window", type=float, default=3.0,
+                    help="the elbow bed's drift is measured over the last this many s")
     ap.add_argument("--r-cut", type=float, default=1.2,
                     help="neighbour cut-off in grain diameters (default 1.2)")
 

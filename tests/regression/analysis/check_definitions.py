@@ -17,7 +17,10 @@ analysis_runs.sh; no run needed). Oracles:
    at 0.02 m/s for 6 s is fluctuating after T_f = 4.2 s; one carried up the leg at 0.06 m/s and
    one resting in the leg are not;
  - region crossings (region_speeds.crossings): a grain crossing x in [0.0381, 0.0635] at
-   constant speed gives one complete crossing with that speed.
+   constant speed gives one complete crossing with that speed;
+ - the elbow bed's motion (settled.bed_drift) over 3 s: of three grains in the elbow region at
+   its start, one resting, one creeping along the axis at 0.002 m/s and one carried into the
+   vertical leg, 2/3 are kept and their median drift is 0.001 m/s, to 1e-12.
 """
 import math
 import os
@@ -122,6 +125,14 @@ frames = [frame(tt, [7], [[0.01 + 0.03 * tt, 0, 0]], [[0.03, 0, 0]])
 cr = region_speeds.crossings(frames, 0, 0.0381, 0.0635)
 check(len(cr) == 1 and cr[0][4] == -1 and cr[0][5] == 1 and abs(cr[0][3].mean() - 0.03) < 1e-12,
       "one complete crossing at 0.03 m/s")
+
+lo, hi = pipe.bend_range()[0] - 0.5 * D, pipe.bend_range()[1] + 0.5 * D
+frames = [frame(tt, [1, 2, 3], [[0.06, 0, 0], [0.052 + 0.002 * tt, 0, 0],
+                                [0.055, 0, 0] if tt < 3 else [0.0889, 0, 0.127]],
+                [[0, 0, 0], [0.002, 0, 0], [0.05, 0, 0]]) for tt in (0.0, 1.0, 4.0)]
+kept, drift, n0, t0 = settled.bed_drift(FakeRun(), frames, lo, hi, 3.0)
+check(n0 == 3 and t0 == 1.0 and abs(kept - 2 / 3) < 1e-12 and abs(drift - 0.001) < 1e-12,
+      f"bed drift: {n0} grains at t = {t0}, kept {kept}, drift {drift} (want 3, 1, 2/3, 0.001)")
 
 if failures:
     print(f"{len(failures)} definition check(s) failed")
