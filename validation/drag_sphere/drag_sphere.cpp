@@ -255,11 +255,11 @@ int main(int argc, char** argv) try {
       << "\nnu " << fluid.nu() << "\nwidth " << o.width << "\nup " << o.up << "\ndown " << o.down
       << "\nnx " << n[0] << "\nny " << n[1] << "\nnz " << n[2] << "\noffset_x " << o.offset_x
       << "\noffset_y " << o.offset_y << "\noffset_z " << o.offset_z << "\nmodel " << o.model
-      << "\nnoise " << o.noise << "\ncfl " << o.cfl << "\ndiffusion " << o.diffusion << "\nsteps "
-      << fluid.steps() << "\nt_U_d " << t_last / t_ref << "\nstop " << stop << "\navg " << avg
-      << "\ncd_mean " << mean << "\ncd_min " << lo << "\ncd_max " << hi << "\ncd_std " << stdev
-      << "\ncd_last " << cds.back() << "\ncl_y_mean " << sy / sw << "\ncl_z_mean " << sz / sw
-      << "\ninternal_u_x "
+      << "\nforcing_time " << o.forcing_time << "\nnoise " << o.noise << "\ncfl " << o.cfl
+      << "\ndiffusion " << o.diffusion << "\nsteps " << fluid.steps() << "\nt_U_d "
+      << t_last / t_ref << "\nstop " << stop << "\navg " << avg << "\ncd_mean " << mean
+      << "\ncd_min " << lo << "\ncd_max " << hi << "\ncd_std " << stdev << "\ncd_last "
+      << cds.back() << "\ncl_y_mean " << sy / sw << "\ncl_z_mean " << sz / sw << "\ninternal_u_x "
       << coupling.internal_momentum(0).x / (std::numbers::pi / 6.0 * o.d * o.d * o.d * o.U)
       << "\nwall_s " << wall_s << "\nfractions_s " << fractions_s << "\nforcing_s " << forcing_s
       << "\nfluid_s " << fluid_s << "\npoisson_iter_mean "
