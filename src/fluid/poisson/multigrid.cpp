@@ -46,9 +46,9 @@ void mark_box_ghosts(const grid::Grid& g, std::vector<std::int8_t>& cell) {
     }
 }
 
-/// The seven-point stencil of one level in precision T, by segments (StencilSegment, multigrid.hpp): a
-/// plain segment takes (A x)_c = ao (sum of the six neighbours - 6 x_c) without reading any
-/// coefficient; a general one reads its cells' packed coefficients k (kPacked per cell:
+/// The seven-point stencil of one level in precision T, by segments (StencilSegment,
+/// multigrid.hpp): a plain segment takes (A x)_c = ao (sum of the six neighbours - 6 x_c) without
+/// reading any coefficient; a general one reads its cells' packed coefficients k (kPacked per cell:
 /// west, east, south, north, bottom, top, diagonal, 1 / diagonal) in cell order. The plain rows
 /// are branch-free, contiguous loops, and the general cells (14 % at the paper's elbow, h = 1 mm)
 /// read one contiguous stream instead of eight box-sized arrays at scattered places.
