@@ -41,8 +41,10 @@ increase over its time span; err = std(batch rates, ddof = 1) / sqrt(batches) (n
 than 2 batches of at least 2 outputs each).
 
 Fit (at least 2 runs): ordinary (unweighted) least squares Gamma = a U + b and Gamma = a U
-(through the origin), for the inserted rate, the outlet rate (runs with a steady outlet rate > 0
-only) and the net rate, and for the paper's three saturated rates of Table 3 (for reference).
+(through the origin), over the runs that carry grains through the outlet in their window
+(outlet_rate > 0; a run without is still filling the pipe, and its inserted rate is no
+Gamma_max), for the inserted rate, the outlet rate (of those, the steady runs only) and the net
+rate, and for the paper's three saturated rates of Table 3 (for reference).
 R^2 = 1 - SS_res / SS_tot with SS_tot about the mean of Gamma for both models (so the
 no-intercept R^2 is comparable and can be negative). With fewer than 2 runs (or points) the fit
 is skipped with a message.
@@ -218,11 +220,14 @@ def main(argv=None):
               f"{r['outlet_rate_err']:.2g} /s, grains {r['grains_mean']:.1f}")
 
     fits = []
-    u = [r["U"] for r in rows]
-    sets = [("inserted", u, [r["inserted_rate"] for r in rows]),
-            ("outlet", [r["U"] for r in rows if r["steady"] and r["outlet_rate"] > 0],
-             [r["outlet_rate"] for r in rows if r["steady"] and r["outlet_rate"] > 0]),
-            ("net", u, [r["net_rate"] for r in rows]),
+    # a run with no exit through the outlet in its window is filling the pipe, not carrying
+    # grains through it: its inserted rate is no Gamma_max, so it is left out of every fit
+    carrying = [r for r in rows if r["outlet_rate"] > 0]
+    u = [r["U"] for r in carrying]
+    sets = [("inserted", u, [r["inserted_rate"] for r in carrying]),
+            ("outlet", [r["U"] for r in carrying if r["steady"]],
+             [r["outlet_rate"] for r in carrying if r["steady"]]),
+            ("net", u, [r["net_rate"] for r in carrying]),
             ("paper_table3", [p[0] for p in PAPER_SATURATED], [p[1] for p in PAPER_SATURATED])]
     fitted = {}
     for q, uu, gg in sets:
@@ -230,7 +235,8 @@ def main(argv=None):
         fitted[q] = f
         if not f:
             msg = (f"fit skipped: {len(uu)} point(s) (needs >= 2"
-                   + (" steady runs with outlet exits" if q == "outlet" else " runs") + ")")
+                   + (" steady runs with outlet exits" if q == "outlet"
+                      else " runs with outlet exits") + ")")
             print(f"{q}: {msg}")
             fits.append((q, "a U + b", np.nan, "1/m", np.nan, "1/s", np.nan, len(uu), msg))
             continue
