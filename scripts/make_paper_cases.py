@@ -26,10 +26,11 @@ TABLE3 = [
 # several times what the paper found the flow can carry.
 GAMMA_MAX_U = [0.04, 0.05, 0.06, 0.08, 0.10, 0.12, 0.14]
 GAMMA_REQUESTED = 1000.0
-# A saturated inlet fills the pipe within about 2 s (the paper's Table 3 runs reach their steady
-# state well before 10 s); 6 s leaves a steady window of several seconds for the rate
-# (scripts/analysis/gamma_max.py finds it) at 60% of the cost of a 10-s run.
-GAMMA_MAX_END = 6.0
+# 10 s, as the paper's runs. 6-s runs (2026-12-18) were too short: at U = 0.04 m/s no grain had
+# reached the outlet by t = 6 s and at 0.05 the first left at 5.5 s, and at 0.06-0.10 the steady
+# windows gamma_max.py found began at 3-4.8 s without passing its steady-state test
+# (docs/elbow-study.md). A finished 6-s run is continued to 10 s by run_study.sh.
+GAMMA_MAX_END = 10.0
 
 
 # The paper's step. CFDEM's PISO with implicit Euler tolerates Courant numbers above 1; the

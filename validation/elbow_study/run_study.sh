@@ -9,7 +9,8 @@
 # NAME is a case file's stem (case_II, gamma_max_U0.06, mitigation); none = all of them.
 # --jobs N runs N cases at once, each on one thread (default 1 job on all cores; --threads T sets
 # the threads of each run). A run that was stopped continues from its last checkpoint; a finished
-# run (wall_time.txt written) is skipped. The mitigation run is Case II for 10 s and then the
+# run (wall_time.txt written) is skipped, unless its case file now sets a later time.end: then it
+# is continued to that end. The mitigation run is Case II for 10 s and then the
 # rising inflow: when case_II has finished, mitigation continues a copy of it from its 10-s
 # checkpoint (the two cases are the same until t = 10 s) instead of repeating those 10 s.
 # Each run's wall time (seconds of the call that finished it; "restarted" says whether that call
@@ -54,7 +55,22 @@ fi
 
 run_one() {  # NAME: run (or continue) one case, then analyse it
   local n=$1 dir="$out/$1" t0 t1 restarted=no before=0 from=""
-  if [ -f "$dir/wall_time.txt" ]; then echo "$n: finished before, skipped"; return 0; fi
+  if [ -f "$dir/wall_time.txt" ]; then
+    # finished; but if its case file now asks for a later end (time.end), continue it from its
+    # last checkpoint to that end (a restart may change time.end), adding the earlier wall time
+    local want have
+    want=$(sed -n 's/^end *= *\([0-9.eE+-]*\).*/\1/p' "cases/paper/$n.toml" | head -1)
+    have=$(sed -n 's/^end *= *\([0-9.eE+-]*\).*/\1/p' "$dir/case.toml" | head -1)
+    if [ -n "$want" ] && [ -n "$have" ] &&
+      awk -v w="$want" -v h="$have" 'BEGIN { exit !(w > h + 1e-9) }'; then
+      before=$(sed -n 's/^wall_time_s = //p' "$dir/wall_time.txt")
+      from="its own run to t = $have s"
+      mv "$dir/wall_time.txt" "$dir/wall_time.before_t$have.txt"
+    else
+      echo "$n: finished before, skipped"
+      return 0
+    fi
+  fi
   if [ "$n" = mitigation ] && [ ! -d "$dir" ] && [ -f "$out/case_II/wall_time.txt" ]; then
     mkdir -p "$dir"  # Case II's outputs and checkpoints up to t = 10 s, then the rising inflow
     (cd "$out/case_II" && tar cf - --exclude=./analysis --exclude=./wall_time.txt .) |
@@ -84,4 +100,7 @@ run_one() {  # NAME: run (or continue) one case, then analyse it
 export -f run_one
 export out threads exe
 printf '%s\n' "${names[@]}" | xargs -P "$jobs" -I{} bash -c 'run_one "$@"' _ {}
-/usr/bin/python3 scripts/report_elbow_study.py --runs "$out"
+# the repository's report for the study's own folder; another --out gets its report inside it
+doc=docs/elbow-study.md
+[ "$(cd "$out" && pwd)" = "$(pwd)/runs/paper" ] || doc="$out/elbow-study.md"
+/usr/bin/python3 scripts/report_elbow_study.py --runs "$out" --doc "$doc"
