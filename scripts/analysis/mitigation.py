@@ -17,9 +17,10 @@ frames (every output.every).
 Definitions, per particle output time t:
   U(t)          the inlet velocity: inlet.schedule interpolated linearly (constant outside its
                 times, as the solver does), or inlet.velocity; U0 = U(0) (0.06 m/s);
-  elbow, settled  settled.py's criterion (settled.settled_elbow_flags): elbow = grains whose nearest centreline point lies on the
-                first bend or within --margin (default 0.5 D) of arc length of it; settled = |v|
-                < --v-settle (0.005 m/s) in every frame of the last --t-settle (0.5 s);
+  elbow, settled  settled.py's criterion (settled.settled_elbow_flags): elbow = grains whose
+                nearest centreline point lies on the first bend or within --margin (default 0.5 D)
+                of arc length of it; settled = |v| < --v-settle (0.005 m/s) in every frame of the
+                last --t-settle (0.5 s);
   settled_elbow the number of settled grains in the elbow;
   mean_speed_elbow  mean |v| of all grains in the elbow;
   S_ref         the grains settled in the elbow at the reference time t_ref (--t-ref, default

@@ -64,6 +64,20 @@ def read_runs(runs):
     return out
 
 
+def domain_factors(runs):
+    """{Re: (C_D(large domain) / C_D(main domain), cpd)} at the same Re and resolution, the
+    finest resolution that has both runs; runs maps run names (main_c6_re100, domain_c4_re20)
+    to rows with cd_mean."""
+    factor = {}
+    for re in RES:
+        for cpd in (6, 4, 2):
+            big, small = runs.get(f"domain_c{cpd}_re{re}"), runs.get(f"main_c{cpd}_re{re}")
+            if big and small:
+                factor[re] = (float(big["cd_mean"]) / float(small["cd_mean"]), cpd)
+                break
+    return factor
+
+
 def fmt_pct(x):
     return f"{100.0 * x:+.1f} %"
 
@@ -108,14 +122,7 @@ def main():
                         (f"{d[k]:.6g}" if isinstance(d.get(k), float) else d.get(k, ""))
                         for k in keys])
 
-    # ---- domain factor: C_D(large domain) / C_D(main domain), same Re and cpd (the finest run)
-    factor = {}
-    for re in RES:
-        for cpd in (6, 4, 2):
-            big, small = get("domain", cpd, re), get("main", cpd, re)
-            if big and small:
-                factor[re] = (big["cd_mean"] / small["cd_mean"], cpd)
-                break
+    factor = domain_factors(runs)
 
     L = []
     L.append("# Drag of a fixed sphere, 1 <= Re <= 1000 (resolved coupling, validation 2)\n")

@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <type_traits>
 
 #include "core/error.hpp"
 #include "grid/halo.hpp"
@@ -313,12 +312,7 @@ double Multigrid::blocked_sum(const Level& lv, F&& row_sum) const {
   for (std::ptrdiff_t blk = 0; blk < nblocks; ++blk) {
     double s = 0.0;
     const std::ptrdiff_t end = std::min(nruns, (blk + 1) * kRunsPerBlock);
-    for (std::ptrdiff_t r = blk * kRunsPerBlock; r < end; ++r) {
-      if constexpr (std::is_invocable_v<F, std::ptrdiff_t>)
-        s += row_sum(r);  // by index (the stencil's segments)
-      else
-        s += row_sum(lv.runs[r]);
-    }
+    for (std::ptrdiff_t r = blk * kRunsPerBlock; r < end; ++r) s += row_sum(r);
     part[blk] = s;
   }
   double total = 0.0;
@@ -327,7 +321,8 @@ double Multigrid::blocked_sum(const Level& lv, F&& row_sum) const {
 }
 
 double Multigrid::level_dot(const Level& lv, const double* a, const double* b) const {
-  return blocked_sum(lv, [&](const RowRun& run) {
+  return blocked_sum(lv, [&](std::ptrdiff_t ri) {
+    const RowRun& run = lv.runs[ri];
     double s = 0.0;
     for (int m = 0; m < run.count; ++m) s += a[run.begin + m] * b[run.begin + m];
     return s;
@@ -335,7 +330,8 @@ double Multigrid::level_dot(const Level& lv, const double* a, const double* b) c
 }
 
 void Multigrid::level_remove_mean(const Level& lv, double* x) const {
-  const double s = blocked_sum(lv, [&](const RowRun& run) {
+  const double s = blocked_sum(lv, [&](std::ptrdiff_t ri) {
+    const RowRun& run = lv.runs[ri];
     double t = 0.0;
     for (int m = 0; m < run.count; ++m) t += x[run.begin + m];
     return t;
@@ -652,7 +648,8 @@ SolveReport Multigrid::solve_pcg(const grid::Field& b_in, grid::Field& x, double
       return dot(r, z);
     }
     cycle_on(r, scale);
-    return blocked_sum(lv, [&](const RowRun& run) {
+    return blocked_sum(lv, [&](std::ptrdiff_t ri) {
+      const RowRun& run = lv.runs[ri];
       double t = 0.0;
       for (std::ptrdiff_t c = run.begin; c < run.begin + run.count; ++c)
         t += rr[c] * (inv_scale * xf[c]);
@@ -680,7 +677,8 @@ SolveReport Multigrid::solve_pcg(const grid::Field& b_in, grid::Field& x, double
   for (int it = 1; it <= max_iter; ++it) {
     const double alpha = rz / apply_dot(p, q);  // q = A p and p.q in one pass
     // x += alpha p, r -= alpha q and ||r||^2 in one pass
-    rnorm = std::sqrt(blocked_sum(lv, [&](const RowRun& run) {
+    rnorm = std::sqrt(blocked_sum(lv, [&](std::ptrdiff_t ri) {
+      const RowRun& run = lv.runs[ri];
       double t = 0.0;
       for (std::ptrdiff_t c = run.begin; c < run.begin + run.count; ++c) {
         xx[c] += alpha * pp[c];
