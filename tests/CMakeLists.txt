@@ -48,6 +48,9 @@ if(TARGET ibdem)
   add_test(NAME Restart.MayChangeOnlyTheEndAndTheLaterInflow
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/restart/change_on_restart.sh $<TARGET_FILE:ibdem>)
   set_tests_properties(Restart.MayChangeOnlyTheEndAndTheLaterInflow PROPERTIES LABELS regression TIMEOUT 300)
+  add_test(NAME Restart.StartsFromAnotherRunsCheckpoint
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/restart/start_from.sh $<TARGET_FILE:ibdem>)
+  set_tests_properties(Restart.StartsFromAnotherRunsCheckpoint PROPERTIES LABELS regression TIMEOUT 300)
 endif()
 
 # The analysis scripts (scripts/analysis/, docs/analysis.md) on short real runs.

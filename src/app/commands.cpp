@@ -65,6 +65,8 @@ int run_command(const RunOptions& o) {
     sim.restore(*state_file);  // throws, before anything is written, for a different case
     log.info("restarted from " + state_file->string() + " at t = " + io::format_number(sim.time()) +
              " s");
+  } else if (!c.initial.from.empty()) {
+    sim.start_from(c.initial.from);  // throws, before anything is written, for a mismatch
   }
   write_file_atomically(out / "case.toml", io::to_toml(c));
   std::signal(SIGINT, on_stop_signal);

@@ -8,9 +8,11 @@
 #include <limits>
 
 #include "core/error.hpp"
+#include "fluid/resample.hpp"
 #include "io/checkpoint/archive.hpp"
 #include "io/checkpoint/checkpoint_store.hpp"
 #include "io/column.hpp"
+#include "io/config/case_schema.hpp"
 #include "io/dump/lammps_dump_writer.hpp"
 #include "io/vtk/vtk_poly_data_writer.hpp"
 
@@ -295,6 +297,92 @@ void Simulation::restore(const fs::path& state_file) {
     ar.read_into("average.fluid_fraction", std::span<double>(averages_->sum_fluid_fraction));
   }
   restored_ = true;
+}
+
+void Simulation::start_from(const fs::path& from) {
+  const std::string key = "initial.from";
+  fs::path state_file;
+  try {
+    state_file = io::CheckpointStore::resolve_restart(from);
+  } catch (const Error& e) {
+    throw InputError(key, from.string(), std::string("no checkpoint there: ") + e.what());
+  }
+  io::ArchiveReader ar(state_file);
+  const io::Case src = io::read_case(ar.case_text());
+  // The DEM model and the grains' origin must be the same; how the fluid is solved may change.
+  io::Case a = src;
+  const io::Case& b = case_;
+  a.title = b.title;
+  a.fluid = b.fluid;
+  a.inlet = b.inlet;
+  a.coupling = b.coupling;
+  a.grid = b.grid;
+  a.time = b.time;
+  a.output = b.output;
+  a.analysis = b.analysis;
+  a.initial = b.initial;
+  for (const io::SchemaEntry& e : io::case_schema())
+    if (e.write(a) != e.write(b))
+      throw InputError(key, state_file.string(),
+                       "that run's " + e.key + " is " + e.write(a) + ", this case's " + e.write(b) +
+                           "; the pipe, particles, wall, contact, dem and insertion keys must "
+                           "be the same (the grid, fluid, coupling, inlet, time and output may "
+                           "differ)");
+  const double t0 = ar.read_value<double>("dem.time");
+  const double dt = case_.time.fluid_step;
+  const double n = std::round(t0 / dt);
+  if (std::abs(n * dt - t0) > 1e-9 * std::max(t0, dt))
+    throw InputError(
+        key, state_file.string(),
+        "its time, " + io::format_number(t0) +
+            " s, is not a whole number of this case's fluid steps (time.fluid_step = " +
+            io::format_number(dt) + " s)");
+  if (static_cast<std::uint64_t>(n) >= steps_total_)
+    throw InputError("time.end", io::format_number(case_.time.end),
+                     "must be later than the start taken from initial.from, t = " +
+                         io::format_number(t0) + " s");
+  if (inserter_ && !ar.has("insertion.state"))
+    throw InputError(key, state_file.string(),
+                     "that run inserted no grains, so its insertion sequence cannot go on; "
+                     "set insertion.rate = 0 or start from a run with grains");
+
+  // The grains and the insertion sequence, as a restart reads them.
+  dem::DemState s;
+  s.time = t0;
+  s.step_count = ar.read_value<std::uint64_t>("dem.step_count");
+  s.next_id = ar.read_value<std::uint64_t>("dem.next_id");
+  s.neighbours_valid = ar.read_value<std::uint8_t>("dem.neighbours_valid") != 0;
+  s.particles.wall_slots = ar.read_value<std::int32_t>("dem.wall_slots");
+  for_each_particle_array(s.particles, [&](const char* name, auto& v) {
+    using T = typename std::decay_t<decltype(v)>::value_type;
+    v = ar.read<T>(name);
+  });
+  s.pairs = ar.read<dem::PairHistory>("dem.pairs");
+  // The held fluid force (external_force) is the other run's; this run's first coupled step
+  // replaces it before any DEM sub-step.
+  dem_->set_state(s);
+  if (inserter_) inserter_->set_state(ar.read_value<dem::InserterState>("insertion.state"));
+
+  if (fluid_) {
+    fluid::FluidState f = fluid_->state();
+    if (ar.has(kFluidU[0])) {
+      const fluid::PipeGrid g0 =
+          fluid::make_pipe_grid(geometry::PipePath(src.pipe), io::cell_size(src));
+      std::array<std::vector<double>, 3> u0;
+      for (int c = 0; c < 3; ++c) u0[c] = ar.read<double>(kFluidU[c]);
+      fluid_->set_velocity(
+          [&](int c, const Vec3& x) { return fluid::sample_face_component(g0.grid, c, u0[c], x); });
+      f = fluid_->state();
+      log_.info(
+          "initial.from: fluid velocity resampled from h = " + io::format_number(g0.grid.h()) +
+          " m onto h = " + io::format_number(fluid_->grid().h()) + " m");
+    }
+    f.time = t0;  // the inlet schedule and the clocks go on from t0
+    fluid_->set_state(f);
+  }
+  fluid_step_ = static_cast<std::uint64_t>(n);
+  log_.info("initial.from: " + fs::absolute(state_file).string() + ", t = " +
+            io::format_number(t0) + " s, " + std::to_string(s.particles.size()) + " grains");
 }
 
 // --- outputs -----------------------------------------------------------------------------------

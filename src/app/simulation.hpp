@@ -45,6 +45,17 @@ class Simulation {
   /// Continue from a checkpoint (state.bin) of a run of the same case.
   void restore(const std::filesystem::path& state_file);
 
+  /// A fresh run that starts from another run's checkpoint (the case key initial.from; `from` is
+  /// an output folder, checkpoint folder or state.bin): at that checkpoint's time, with its grains
+  /// (positions, velocities, contact histories), the insertion sequence where it stopped, and its
+  /// fluid velocity resampled onto this run's grid (fluid/resample.hpp; pressure and the
+  /// explicit-term history start afresh, the first projection makes the field divergence-free).
+  /// The pipe, particles, wall, contact, DEM and insertion keys must equal that run's
+  /// (InputError naming the first that differs); the grid, fluid, coupling, inlet, time and
+  /// output may differ. Exits are counted from this run's start. Throws InputError before
+  /// anything is written.
+  void start_from(const std::filesystem::path& from);
+
   /// Advance to time.end (or until a stop is requested), writing outputs and checkpoints.
   /// Returns false if stopped early by request_stop().
   bool run();

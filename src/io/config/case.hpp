@@ -100,6 +100,15 @@ struct AnalysisConfig {
   std::array<double, 2> vertical{0.0508, 0.0762};    // z-range of the vertical region, m
 };
 
+/// [initial]: where a fresh run starts from (not used by --restart, which continues its own run).
+struct InitialConfig {
+  /// An earlier run's output folder or checkpoint (its state.bin or folder), or "" for an empty
+  /// pipe with the fluid at rest. The run starts at that checkpoint's time with its grains and
+  /// insertion sequence, and the fluid velocity resampled onto this run's grid (app/simulation.hpp,
+  /// start_from); relative paths are relative to the working directory.
+  std::string from;
+};
+
 struct Case {
   std::string title = "Elbow, DEM only: U = 0.06 m/s, Gamma = 50 /s";
   geometry::PipeSpec pipe = geometry::PipeSpec::paper_elbow();
@@ -115,6 +124,7 @@ struct Case {
   TimeConfig time;
   OutputConfig output;
   AnalysisConfig analysis;
+  InitialConfig initial;
 };
 
 /// Parse a case from TOML text and apply `--set` overrides ("key=value", the value a TOML value,

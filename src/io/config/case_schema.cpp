@@ -693,6 +693,17 @@ std::vector<SchemaEntry> build_schema() {
       "[z0, z1]: z-range of the vertical averaging region (paper: 3D-4D from the "
       "outlet)",
       [](auto& c) -> auto& { return c.analysis.vertical; }));
+  // [initial]
+  s.push_back(field(
+      "initial.from", "-",
+      "an earlier run's output folder or checkpoint (relative to the working directory): this "
+      "run starts at its time with its grains (positions, velocities, contact histories) and "
+      "insertion sequence, and its fluid velocity resampled onto this grid (the pressure "
+      "afresh: the first row's pressure drop and grain-wall contacts read 0); the pipe, "
+      "particles, wall, contact, dem and insertion keys must equal that run's; exits are "
+      "counted from this start; --restart does not read it",
+      [](auto& c) -> auto& { return c.initial.from; }));
+  s.back().default_doc = "\"\": an empty pipe, fluid at rest, t = 0";
   return s;
 }
 
@@ -725,6 +736,8 @@ std::span<const SchemaTable> case_tables() {
       {"time", "time stepping"},
       {"output", "what is written, and how often"},
       {"analysis", "averaging regions of the paper (DESIGN §2)"},
+      {"initial",
+       "where a fresh run starts from (an earlier run's checkpoint, e.g. on a finer grid)"},
   };
   return tables;
 }
