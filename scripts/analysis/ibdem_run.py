@@ -127,6 +127,7 @@ class ParticleFrame:
     quadrant: np.ndarray           # int64, -1 if not inserted by the inserter
     omega: np.ndarray = None       # (n, 3) rad/s
     force: np.ndarray = None       # (n, 3) N
+    fluid_force: np.ndarray = None  # (n, 3) N, the fluid's (runs before 2026-12-18: None)
 
     @property
     def n(self):
@@ -198,7 +199,8 @@ def read_dump(path, fluid_step):
         x=vec("x", "y", "z"), v=vec("vx", "vy", "vz"), radius=c["radius"],
         insertion_time=c.get("insertion_time", np.full(n, np.nan)),
         quadrant=c.get("quadrant", np.full(n, -1.0)).astype(np.int64),
-        omega=vec("omegax", "omegay", "omegaz"), force=vec("fx", "fy", "fz"))
+        omega=vec("omegax", "omegay", "omegaz"), force=vec("fx", "fy", "fz"),
+        fluid_force=vec("ffluidx", "ffluidy", "ffluidz"))
 
 
 def _step_of(path):
@@ -284,7 +286,9 @@ class Run:
                     insertion_time=pd.get("insertion_time", np.full(n, np.nan)),
                     quadrant=pd.get("inlet_quadrant", np.full(n, -1)).astype(np.int64),
                     omega=pd.get("angular_velocity", np.zeros((n, 3))).reshape(-1, 3),
-                    force=pd.get("force", np.zeros((n, 3))).reshape(-1, 3)))
+                    force=pd.get("force", np.zeros((n, 3))).reshape(-1, 3),
+                    fluid_force=(pd["fluid_force"].reshape(-1, 3) if "fluid_force" in pd
+                                 else None)))
         elif source in ("auto", "dump") and os.path.isdir(dump_dir):
             files = [f for f in os.listdir(dump_dir) if _DUMP_STEP.search(f)]
             files.sort(key=lambda f: int(_DUMP_STEP.search(f).group(1)))

@@ -480,7 +480,9 @@ void Simulation::write_output() {
                      io::Column("angular_velocity", std::span<const Vec3>(p.omega)),
                      io::Column("force", std::span<const Vec3>(p.force)),
                      io::Column("insertion_time", std::span<const double>(p.insertion_time)),
-                     io::Column("inlet_quadrant", std::span<const std::int64_t>(quadrant))};
+                     io::Column("inlet_quadrant", std::span<const std::int64_t>(quadrant)),
+                     io::Column("fluid_force", std::span<const Vec3>(p.external_force)),
+                     io::Column("fluid_torque", std::span<const Vec3>(p.external_torque))};
     std::snprintf(name, sizeof name, "vtk/particles_%09lld.vtp", static_cast<long long>(step));
     io::write_vtp(out_ / name, pd);
     particles_pvd_->add(t, name);
@@ -530,7 +532,9 @@ void Simulation::write_output() {
     f.extra = {io::Column("omega", std::span<const Vec3>(p.omega)),
                io::Column("f", std::span<const Vec3>(p.force)),
                io::Column("insertion_time", std::span<const double>(p.insertion_time)),
-               io::Column("quadrant", std::span<const std::int64_t>(quadrant))};
+               io::Column("quadrant", std::span<const std::int64_t>(quadrant)),
+               io::Column("ffluid", std::span<const Vec3>(p.external_force)),
+               io::Column("tfluid", std::span<const Vec3>(p.external_torque))};
     io::write_lammps_dump(io::lammps_dump_path(out_ / "dump", "particles", step), f);
   }
 }

@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # run_convergence.sh: does the fixed-sphere drag converge to Brown & Lawler under refinement?
 # The product's forcing (coupling.forcing_time = tau0 = 1 ms, whose effective sphere does not
-# depend on the time step) at 6 and 12 cells per diameter for Re = 20, 50, 100, 200, and at 16
-# for Re = 100; the main domain of run_all.sh (W = 8 d periodic, 4 d + 8 d). convergence.py
+# depend on the time step) at 6 and 12 cells per diameter for Re = 5, 10, 20, 50, 100, 200, and
+# at 16 for Re = 100; the main domain of run_all.sh (W = 8 d periodic, 4 d + 8 d). convergence.py
 # writes docs/validation/drag_convergence.{md,csv}: C_D, its error against Brown & Lawler, the
 # same after run_all.sh's domain factors (docs/validation/drag_sphere.csv), and at Re = 100 the
 # observed order and the extrapolated C_D of the 6 / 12 / 16 series. One thread a run, about
-# 25 min on one core of the 2-core VM.
+# 40 min on one core of the 2-core VM.
 #
 #   validation/drag_sphere/run_convergence.sh            # build, run, tabulate
 #   SKIP_BUILD=1 SKIP_RUNS=1 validation/drag_sphere/run_convergence.sh   # only tabulate
@@ -23,7 +23,7 @@ if [[ "${SKIP_BUILD:-0}" != 1 ]]; then
   cmake --build "$BUILD" -j2 --target drag_sphere
 fi
 runs=()
-for cpd in 6 12; do for re in 20 50 100 200; do runs+=("$cpd $re"); done; done
+for cpd in 6 12; do for re in 5 10 20 50 100 200; do runs+=("$cpd $re"); done; done
 runs+=("16 100")
 if [[ "${SKIP_RUNS:-0}" != 1 ]]; then
   mkdir -p "$RUNS"

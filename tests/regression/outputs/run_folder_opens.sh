@@ -32,7 +32,8 @@ n_csv = int(rows[-1]["grains"])
 print(f"last frame: {n_vtk} points in VTK, {n_csv} grains in series.csv")
 assert n_vtk == n_csv and n_vtk > 0, "particle counts disagree"
 names = [r.GetOutput().GetPointData().GetArrayName(i) for i in range(r.GetOutput().GetPointData().GetNumberOfArrays())]
-for want in ["id", "radius", "velocity", "angular_velocity", "force", "insertion_time", "inlet_quadrant"]:
+for want in ["id", "radius", "velocity", "angular_velocity", "force", "insertion_time", "inlet_quadrant",
+             "fluid_force", "fluid_torque"]:
     assert want in names, f"missing point array {want}: {names}"
 PY
 echo "ok: $(grep -c . "$work/check.log") files read"

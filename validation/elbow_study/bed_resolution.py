@@ -1,0 +1,156 @@
+#!/usr/bin/python3
+"""The elbow bed of Case II at 6 and 12 cells per diameter: the table of bed_resolution.sh.
+
+Reads the source run (Case II, its last DRIFT s) and the two continuations RUNS/cpd6 and
+RUNS/cpd12 (their last DRIFT s), each with scripts/analysis/settled.py's outputs
+(settled.csv, settled_summary.csv: RUN/analysis/, the source's in RUNS/source_analysis/), its
+series.csv, log.txt (the coupled step's split) and wall_time.txt. Writes
+DOCS/bed_resolution.md, .csv and .png (the elbow bed's median speed and its grain count
+against time, the three runs).
+
+Measures (settled.py's definitions): grains in the elbow region (the bend +- 0.5 D of arc
+length), mean over the window; kept fraction: of the grains in the elbow at the window's start,
+those still there at its end (a resting lattice: ~1); drift: the median arc-length speed of
+those kept (a resting lattice: ~0); median |v| of the elbow's grains (mean over the window's
+frames); roll ratio |omega| r / |v| (1 rolling, 0 sliding), last frame; mean q6 and the
+crystal-like fraction (N_b >= 6, q6 >= 0.45) of the whole elbow bed, last frame; settled grains
+(|v| < 5 mm/s for 0.5 s) in the elbow, largest over the run; grain-grain contacts in the whole
+pipe, mean over the window.
+
+Usage: bed_resolution.py --source DIR --runs DIR --drift S --docs DIR
+"""
+import argparse
+import datetime
+import os
+import re
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
+                                "scripts", "analysis"))
+import ibdem_run as ir  # noqa: E402
+
+
+def summary(path):
+    return {r[0]: r[1] for r in ir.read_csv_rows(path)}
+
+
+def wall_time(run):
+    p = os.path.join(run, "wall_time.txt")
+    if not os.path.exists(p):
+        return "", ""
+    kv = dict(line.split(" = ", 1) for line in open(p).read().splitlines() if " = " in line)
+    return kv.get("wall_time_s", ""), kv.get("machine", "")
+
+
+def step_split(run):
+    """(fluid, IB, DEM) ms per coupled step from the log's last summary line."""
+    p = os.path.join(run, "log.txt")
+    found = None
+    if os.path.exists(p):
+        for line in open(p):
+            m = re.search(r"fluid ([\d.]+) ms, IB ([\d.]+) ms, DEM \(\d+ sub-steps\) ([\d.]+) ms",
+                          line)
+            if m:
+                found = tuple(float(v) for v in m.groups())
+    return found
+
+
+def measures(name, run, analysis, drift):
+    s = summary(os.path.join(analysis, "settled_summary.csv"))
+    t = ir.read_csv_table(os.path.join(analysis, "settled.csv"))
+    ser = ir.read_csv_table(os.path.join(run, "series.csv"))
+    t_end = t["time"][-1]
+    w = t["time"] >= t_end - drift - 1e-9
+    ws = ser["time"] >= t_end - drift - 1e-9
+    case = open(os.path.join(run, "case.toml")).read()
+    cpd = re.search(r"^cells_per_diameter = ([\d.eE+-]+)", case, re.M)
+    dt = re.search(r"^fluid_step = ([\d.eE+-]+)", case, re.M)
+    split = step_split(run)
+    wall, machine = wall_time(run)
+    return dict(
+        run=name, cells_per_diameter=float(cpd.group(1)), fluid_step=float(dt.group(1)),
+        window=f"{t_end - drift:.6g}-{t_end:.6g}",
+        grains_elbow=float(np.mean(t["grains_elbow"][w])),
+        kept_fraction=float(s["elbow_kept_fraction"]),
+        drift_speed=float(s["elbow_drift_speed_median"]),
+        speed_median=float(np.nanmean(t["elbow_speed_median"][w])),
+        roll_ratio=float(s["elbow_roll_ratio_median_end"]),
+        q6=float(s["elbow_mean_q6_end"]),
+        crystal=float(s["elbow_fraction_crystal_end"]),
+        settled_max=int(float(s["settled_elbow_max"])),
+        contacts_gg=float(np.mean(ser["contacts_grain_grain"][ws])),
+        grains_pipe=float(np.mean(ser["grains"][ws])),
+        step_fluid_ms=split[0] if split else float("nan"),
+        step_ib_ms=split[1] if split else float("nan"),
+        step_dem_ms=split[2] if split else float("nan"),
+        wall_s=wall, machine=machine, t=t["time"], v=t["elbow_speed_median"],
+        n=t["grains_elbow"])
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--source", required=True)
+    ap.add_argument("--runs", required=True)
+    ap.add_argument("--drift", type=float, default=2.0)
+    ap.add_argument("--docs", required=True)
+    a = ap.parse_args()
+    rows = [measures("Case II itself (6 cells/d, continuous)", a.source,
+                     os.path.join(a.runs, "source_analysis"), a.drift)]
+    for n in ("cpd6", "cpd12"):
+        d = os.path.join(a.runs, n)
+        if os.path.exists(os.path.join(d, "analysis", "settled_summary.csv")):
+            rows.append(measures(n, d, os.path.join(d, "analysis"), a.drift))
+    keys = ["run", "cells_per_diameter", "fluid_step", "window", "grains_elbow", "kept_fraction",
+            "drift_speed", "speed_median", "roll_ratio", "q6", "crystal", "settled_max",
+            "contacts_gg", "grains_pipe", "step_fluid_ms", "step_ib_ms", "step_dem_ms", "wall_s"]
+    os.makedirs(a.docs, exist_ok=True)
+    ir.write_csv(os.path.join(a.docs, "bed_resolution.csv"), keys,
+                 [[r[k] for k in keys] for r in rows])
+    md = ["# The elbow bed of Case II under grid refinement", "",
+          "Generated by `validation/elbow_study/bed_resolution.sh` ("
+          + datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d") + "; "
+          + (rows[-1]["machine"] or "machine not recorded") + ", one thread a run). "
+          "Both continuations start from the 10-s checkpoint of Case II (`initial.from`: the "
+          "same grains, contact histories and insertion sequence; the fluid velocity "
+          "resampled, the pressure afresh) and run at U = 0.06 m/s, Gamma = 50 /s; measures "
+          f"over the last {a.drift:g} s of each run (settled.py; definitions in "
+          "validation/elbow_study/bed_resolution.py). A resting lattice (the paper's) has kept "
+          "fraction ~1 and drift ~0.", "",
+          "| run | cells/d | dt (s) | window (s) | grains in the elbow | kept fraction | drift "
+          "(m/s) | median \\|v\\| (m/s) | roll ratio | q6 | crystal-like | settled (max) | "
+          "contacts g-g | fluid / IB / DEM ms per step | wall s |",
+          "|" + "---|" * 15]
+    for r in rows:
+        md.append(
+            f"| {r['run']} | {r['cells_per_diameter']:g} | {r['fluid_step']:g} | {r['window']} "
+            f"| {r['grains_elbow']:.1f} | {r['kept_fraction']:.2f} | {r['drift_speed']:.4f} | "
+            f"{r['speed_median']:.4f} | {r['roll_ratio']:.2f} | {r['q6']:.3f} | "
+            f"{r['crystal']:.2f} | {r['settled_max']} | {r['contacts_gg']:.0f} | "
+            f"{r['step_fluid_ms']:.0f} / {r['step_ib_ms']:.0f} / {r['step_dem_ms']:.1f} | "
+            f"{r['wall_s']} |")
+    md += ["", "![bed](bed_resolution.png)"]
+    with open(os.path.join(a.docs, "bed_resolution.md"), "w") as f:
+        f.write("\n".join(md) + "\n")
+    print("\n".join(md))
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(2, 1, figsize=(7, 5.5), sharex=True)
+    for r, style in zip(rows, ("0.5", "b-", "r-")):
+        ax[0].plot(r["t"], r["v"], style, lw=0.9, label=r["run"])
+        ax[1].plot(r["t"], r["n"], style, lw=0.9, label=r["run"])
+    ax[0].axhline(0.005, color="k", lw=0.5, ls="--")
+    ax[0].set_ylabel("median |v| in the elbow (m/s)")
+    ax[1].set_ylabel("grains in the elbow")
+    ax[1].set_xlabel("t (s)")
+    ax[0].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(a.docs, "bed_resolution.png"), dpi=120)
+    plt.close(fig)
+
+
+if __name__ == "__main__":
+    main()
