@@ -426,6 +426,17 @@ def main():
     if events and os.path.exists(os.path.join(mit_out, "mitigation.png")):
         w(embed(os.path.join(mit_out, "mitigation.png"), "mitigation.png") + "\n")
 
+    # The bed under grid refinement (validation/elbow_study/bed_resolution.sh writes its table
+    # into the figure folder; included here when present).
+    bed = os.path.join(fig_dir, "bed_resolution.md")
+    if os.path.exists(bed):
+        w("### The elbow bed under grid refinement\n")
+        with open(bed) as f:
+            lines = f.read().splitlines()[1:]  # without its title
+        for line in lines:
+            w(line.replace("](bed_resolution.png)", f"]({rel_fig}/bed_resolution.png)"))
+        written.add("bed_resolution.png")  # kept by the clean-up of stale figures below
+        w("")
     # (4) figures --------------------------------------------------------------------------------
     w("## 4. Figures\n")
     w("Figure numbers: the journal's as used in docs/analysis.md, and the accepted manuscript's "

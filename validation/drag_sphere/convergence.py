@@ -66,15 +66,17 @@ def main():
           + ", one thread a run). The product's forcing: `--forcing_time 0.001` (tau0 = 1 ms, "
           "docs/theory/coupling.md step 4); main domain of docs/validation/drag_sphere.md "
           "(W = 8 d periodic, 4 d up, 8 d down, blockage 1.23 %); CFL-adaptive step (Courant 0.5); "
-          "steady stop as there. Reference: Brown & Lawler 2003, eq. 19. \"domain-corrected\" "
+          "steady stop as there (stop = steady; Re >= 500 shed vortices: 40 d/U, C_D the mean of "
+          "the last 10 d/U, stop = t_end). Reference: Brown & Lawler 2003, eq. 19. \"domain-corrected\" "
           "multiplies by that page's factor C_D(W 16 d, 8 d + 12 d) / C_D(main) at the same Re.",
           "",
-          "| Re | cells/d | C_D | Brown & Lawler | error | domain-corrected error | steps | wall s |",
-          "|---|---|---|---|---|---|---|---|"]
+          "| Re | cells/d | C_D | Brown & Lawler | error | domain-corrected error | steps | stop "
+          "| wall s |",
+          "|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         md.append(f"| {r['re']:g} | {r['cpd']:g} | {r['cd']:.4f} | {r['cd_bl']:.4f} | "
                   f"{100 * r['err']:+.1f} % | {100 * r['err_domain']:+.1f} % | {r['steps']} | "
-                  f"{r['wall_s']:.0f} |")
+                  f"{r['stop']} | {r['wall_s']:.0f} |")
     s = {r["cpd"]: r["cd"] for r in rows if r["re"] == 100}
     fit = order_fit(s[6], s[12], s[16]) if all(c in s for c in (6, 12, 16)) else None
     if fit:

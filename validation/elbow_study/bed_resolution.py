@@ -15,7 +15,11 @@ those kept (a resting lattice: ~0); median |v| of the elbow's grains (mean over 
 frames); roll ratio |omega| r / |v| (1 rolling, 0 sliding), last frame; mean q6 and the
 crystal-like fraction (N_b >= 6, q6 >= 0.45) of the whole elbow bed, last frame; settled grains
 (|v| < 5 mm/s for 0.5 s) in the elbow, largest over the run; grain-grain contacts in the whole
-pipe, mean over the window.
+pipe, mean over the window; the fluid's force on the elbow's grains (outputs' fluid_force),
+its component along the local centreline tangent and its magnitude, each over a grain's
+buoyant weight W = (rho_s - rho_f) V g, mean over the grains and frames of the window (a grain
+on the wall with friction mu = 0.25 slides when the push along the wall exceeds mu times its
+load plus the uphill part of W).
 
 Usage: bed_resolution.py --source DIR --runs DIR --drift S --docs DIR
 """
@@ -57,6 +61,38 @@ def step_split(run):
     return found
 
 
+def fluid_push(run_dir, lo, hi, t0):
+    """The fluid's force on the grains in the elbow [lo, hi] (arc length) over the frames from t0:
+    (mean of F . t, the component along the local centreline tangent, the flow direction; mean
+    |F|), both over the buoyant weight W = (rho_s - rho_f) V g of a grain, over the frames that
+    carry the fluid force (outputs from 2026-12-18 on); nan if none does."""
+    run = ir.Run(run_dir)
+    case = open(os.path.join(run_dir, "case.toml")).read()
+    rho_s = float(re.search(r"^\[particles\][^[]*?^density = ([\d.eE+-]+)", case, re.M | re.S)
+                  .group(1))
+    rho_f = float(re.search(r"^\[fluid\][^[]*?^density = ([\d.eE+-]+)", case, re.M | re.S)
+                  .group(1))
+    d = run.grain_diameter
+    w = (rho_s - rho_f) * np.pi / 6.0 * d ** 3 * 9.81
+    axial, mag = [], []
+    for fr in run.particle_frames():
+        if fr.time < t0 - 1e-9 or not fr.n:
+            continue
+        if fr.fluid_force is None:  # written before the outputs carried it
+            continue
+        sarc, _, _ = run.pipe.locate(fr.x)
+        m = (sarc >= lo) & (sarc <= hi)
+        if not m.any():
+            continue
+        _, tan = run.pipe.centreline(sarc[m])
+        f = fr.fluid_force[m]
+        axial += list(np.einsum("ij,ij->i", f, tan) / w)
+        mag += list(np.linalg.norm(f, axis=1) / w)
+    if not axial:
+        return np.nan, np.nan
+    return float(np.mean(axial)), float(np.mean(mag))
+
+
 def measures(name, run, analysis, drift):
     s = summary(os.path.join(analysis, "settled_summary.csv"))
     t = ir.read_csv_table(os.path.join(analysis, "settled.csv"))
@@ -68,6 +104,8 @@ def measures(name, run, analysis, drift):
     cpd = re.search(r"^cells_per_diameter = ([\d.eE+-]+)", case, re.M)
     dt = re.search(r"^fluid_step = ([\d.eE+-]+)", case, re.M)
     split = step_split(run)
+    lo, hi = (float(v) for v in s["elbow_s_range"].split(":"))
+    push_axial, push_mag = fluid_push(run, lo, hi, t_end - drift)
     wall, machine = wall_time(run)
     return dict(
         run=name, cells_per_diameter=float(cpd.group(1)), fluid_step=float(dt.group(1)),
@@ -82,6 +120,7 @@ def measures(name, run, analysis, drift):
         settled_max=int(float(s["settled_elbow_max"])),
         contacts_gg=float(np.mean(ser["contacts_grain_grain"][ws])),
         grains_pipe=float(np.mean(ser["grains"][ws])),
+        fluid_axial_over_w=push_axial, fluid_mag_over_w=push_mag,
         step_fluid_ms=split[0] if split else float("nan"),
         step_ib_ms=split[1] if split else float("nan"),
         step_dem_ms=split[2] if split else float("nan"),
@@ -104,7 +143,7 @@ def main():
             rows.append(measures(n, d, os.path.join(d, "analysis"), a.drift))
     keys = ["run", "cells_per_diameter", "fluid_step", "window", "grains_elbow", "kept_fraction",
             "drift_speed", "speed_median", "roll_ratio", "q6", "crystal", "settled_max",
-            "contacts_gg", "grains_pipe", "step_fluid_ms", "step_ib_ms", "step_dem_ms", "wall_s"]
+            "contacts_gg", "grains_pipe", "fluid_axial_over_w", "fluid_mag_over_w", "step_fluid_ms", "step_ib_ms", "step_dem_ms", "wall_s"]
     os.makedirs(a.docs, exist_ok=True)
     ir.write_csv(os.path.join(a.docs, "bed_resolution.csv"), keys,
                  [[r[k] for k in keys] for r in rows])
@@ -120,14 +159,16 @@ def main():
           "fraction ~1 and drift ~0.", "",
           "| run | cells/d | dt (s) | window (s) | grains in the elbow | kept fraction | drift "
           "(m/s) | median \\|v\\| (m/s) | roll ratio | q6 | crystal-like | settled (max) | "
-          "contacts g-g | fluid / IB / DEM ms per step | wall s |",
-          "|" + "---|" * 15]
+          "contacts g-g | fluid force along the pipe / W | \\|fluid force\\| / W | "
+          "fluid / IB / DEM ms per step | wall s |",
+          "|" + "---|" * 17]
     for r in rows:
         md.append(
             f"| {r['run']} | {r['cells_per_diameter']:g} | {r['fluid_step']:g} | {r['window']} "
             f"| {r['grains_elbow']:.1f} | {r['kept_fraction']:.2f} | {r['drift_speed']:.4f} | "
             f"{r['speed_median']:.4f} | {r['roll_ratio']:.2f} | {r['q6']:.3f} | "
             f"{r['crystal']:.2f} | {r['settled_max']} | {r['contacts_gg']:.0f} | "
+            f"{r['fluid_axial_over_w']:.3f} | {r['fluid_mag_over_w']:.3f} | "
             f"{r['step_fluid_ms']:.0f} / {r['step_ib_ms']:.0f} / {r['step_dem_ms']:.1f} | "
             f"{r['wall_s']} |")
     md += ["", "![bed](bed_resolution.png)"]
