@@ -309,10 +309,18 @@ void Simulation::start_from(const fs::path& from) {
   }
   io::ArchiveReader ar(state_file);
   const io::Case src = io::read_case(ar.case_text());
-  // The DEM model and the grains' origin must be the same; how the fluid is solved may change.
+  // What the stored state depends on must be the same: the pipe (wall slots and hints), the
+  // grains' size and density (their masses and inertias are stored), the Verlet skin (the
+  // stored neighbour list) and the insertion (its sequence goes on). The rest may change: how
+  // the fluid is solved, and the materials, contact options and gravity (e.g. a sensitivity
+  // study on a bed formed once; the contact histories are tangential displacements).
   io::Case a = src;
   const io::Case& b = case_;
   a.title = b.title;
+  a.particles.material = b.particles.material;
+  a.wall = b.wall;
+  a.contact = b.contact;
+  a.dem.gravity = b.dem.gravity;
   a.fluid = b.fluid;
   a.inlet = b.inlet;
   a.coupling = b.coupling;
@@ -325,9 +333,9 @@ void Simulation::start_from(const fs::path& from) {
     if (e.write(a) != e.write(b))
       throw InputError(key, state_file.string(),
                        "that run's " + e.key + " is " + e.write(a) + ", this case's " + e.write(b) +
-                           "; the pipe, particles, wall, contact, dem and insertion keys must "
-                           "be the same (the grid, fluid, coupling, inlet, time and output may "
-                           "differ)");
+                           "; the pipe, the grains' diameter and density, dem.skin and the "
+                           "insertion keys must be the same (the grid, fluid, coupling, inlet, "
+                           "time, output, materials, contact options and gravity may differ)");
   const double t0 = ar.read_value<double>("dem.time");
   const double dt = case_.time.fluid_step;
   const double n = std::round(t0 / dt);

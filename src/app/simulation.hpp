@@ -50,10 +50,10 @@ class Simulation {
   /// (positions, velocities, contact histories), the insertion sequence where it stopped, and its
   /// fluid velocity resampled onto this run's grid (fluid/resample.hpp; pressure and the
   /// explicit-term history start afresh, the first projection makes the field divergence-free).
-  /// The pipe, particles, wall, contact, DEM and insertion keys must equal that run's
-  /// (InputError naming the first that differs); the grid, fluid, coupling, inlet, time and
-  /// output may differ. Exits are counted from this run's start. Throws InputError before
-  /// anything is written.
+  /// The pipe, the grains' diameter and density, dem.skin and the insertion keys must equal
+  /// that run's (InputError naming the first that differs); the grid, fluid, coupling, inlet,
+  /// time, output, the materials, contact options and gravity may differ. Exits are counted from
+  /// this run's start. Throws InputError before anything is written.
   void start_from(const std::filesystem::path& from);
 
   /// Advance to time.end (or until a stop is requested), writing outputs and checkpoints.

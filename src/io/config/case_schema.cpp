@@ -699,9 +699,10 @@ std::vector<SchemaEntry> build_schema() {
       "an earlier run's output folder or checkpoint (relative to the working directory): this "
       "run starts at its time with its grains (positions, velocities, contact histories) and "
       "insertion sequence, and its fluid velocity resampled onto this grid (the pressure "
-      "afresh: the first row's pressure drop and grain-wall contacts read 0); the pipe, "
-      "particles, wall, contact, dem and insertion keys must equal that run's; exits are "
-      "counted from this start; --restart does not read it",
+      "afresh: the first row's pressure drop and grain-wall contacts read 0); the pipe, the "
+      "grains' diameter and density, dem.skin and the insertion keys must equal that run's (the "
+      "materials, contact options and gravity may differ); exits are counted from this start; "
+      "--restart does not read it",
       [](auto& c) -> auto& { return c.initial.from; }));
   s.back().default_doc = "\"\": an empty pipe, fluid at rest, t = 0";
   return s;

@@ -11,8 +11,9 @@
 #    would be far off; at t0 itself the trilinear resampling loses some, 9 % here, and the flux
 #    through the outlet is short until the first projection), then it runs, and --restart
 #    continues it;
-#  rejected, with the key named and no checkpoint written: other grains (particles.density), an
-#    end not after the start, a folder with no checkpoint.
+#  other materials (wall.friction) accepted; rejected, with the key named and no checkpoint
+#    written: other grains (particles.density), an end not after the start, a folder with no
+#    checkpoint.
 # Oracles: byte equality of the dumps, the 10 % bound, the rules' messages and exit codes.
 set -euo pipefail
 ibdem=$1
@@ -68,6 +69,12 @@ if "$ibdem" run "$work/fine2.toml" --restart "$work/fine" > "$work/fine2.log" 2>
    [ "$(tail -n 1 "$work/fine/series.csv" | cut -d, -f1)" = "0.135" ]; then
   echo "finer grid: --restart continues it to 0.135 s"
 else echo "FAIL: the restart of the started run failed"; cat "$work/fine2.log"; fail=1; fi
+
+printf '%s\n[wall]\nfriction = 0.5\n' "$(sed 's/^end = 0.14/end = 0.135/' "$work/same.toml")" \
+  > "$work/wall.toml"
+if "$ibdem" run "$work/wall.toml" --out "$work/wall" > "$work/wall.log" 2>&1; then
+  echo "accepted as it should: another wall friction"
+else echo "FAIL: another wall friction was rejected"; cat "$work/wall.log"; fail=1; fi
 
 reject() {  # NAME FILE PATTERN: exit non-zero, the pattern in the message, no checkpoint written
   if "$ibdem" run "$2" --out "$work/$1" > "$work/$1.log" 2>&1; then
