@@ -102,6 +102,7 @@ def measures(name, run, analysis, drift):
     ws = ser["time"] >= t_end - drift - 1e-9
     case = open(os.path.join(run, "case.toml")).read()
     cpd = re.search(r"^cells_per_diameter = ([\d.eE+-]+)", case, re.M)
+    mu = re.search(r"^\[particles\][^[]*?^friction = ([\d.eE+-]+)", case, re.M | re.S)
     dt = re.search(r"^fluid_step = ([\d.eE+-]+)", case, re.M)
     split = step_split(run)
     lo, hi = (float(v) for v in s["elbow_s_range"].split(":"))
@@ -109,6 +110,7 @@ def measures(name, run, analysis, drift):
     wall, machine = wall_time(run)
     return dict(
         run=name, cells_per_diameter=float(cpd.group(1)), fluid_step=float(dt.group(1)),
+        friction=float(mu.group(1)),
         window=f"{t_end - drift:.6g}-{t_end:.6g}",
         grains_elbow=float(np.mean(t["grains_elbow"][w])),
         kept_fraction=float(s["elbow_kept_fraction"]),
@@ -134,14 +136,15 @@ def main():
     ap.add_argument("--runs", required=True)
     ap.add_argument("--drift", type=float, default=2.0)
     ap.add_argument("--docs", required=True)
+    ap.add_argument("extra", nargs="*", help="more runs in RUNS (e.g. mu0.35), each a row")
     a = ap.parse_args()
     rows = [measures("Case II itself (6 cells/d, continuous)", a.source,
                      os.path.join(a.runs, "source_analysis"), a.drift)]
-    for n in ("cpd6", "cpd12"):
+    for n in ["cpd6", "cpd12"] + a.extra:
         d = os.path.join(a.runs, n)
         if os.path.exists(os.path.join(d, "analysis", "settled_summary.csv")):
             rows.append(measures(n, d, os.path.join(d, "analysis"), a.drift))
-    keys = ["run", "cells_per_diameter", "fluid_step", "window", "grains_elbow", "kept_fraction",
+    keys = ["run", "cells_per_diameter", "fluid_step", "friction", "window", "grains_elbow", "kept_fraction",
             "drift_speed", "speed_median", "roll_ratio", "q6", "crystal", "settled_max",
             "contacts_gg", "grains_pipe", "fluid_axial_over_w", "fluid_mag_over_w", "step_fluid_ms", "step_ib_ms", "step_dem_ms", "wall_s"]
     os.makedirs(a.docs, exist_ok=True)
@@ -157,14 +160,15 @@ def main():
           f"over the last {a.drift:g} s of each run (settled.py; definitions in "
           "validation/elbow_study/bed_resolution.py). A resting lattice (the paper's) has kept "
           "fraction ~1 and drift ~0.", "",
-          "| run | cells/d | dt (s) | window (s) | grains in the elbow | kept fraction | drift "
+          "| run | cells/d | dt (s) | friction | window (s) | grains in the elbow | kept fraction | drift "
           "(m/s) | median \\|v\\| (m/s) | roll ratio | q6 | crystal-like | settled (max) | "
           "contacts g-g | fluid force along the pipe / W | \\|fluid force\\| / W | "
           "fluid / IB / DEM ms per step | wall s |",
-          "|" + "---|" * 17]
+          "|" + "---|" * 18]
     for r in rows:
         md.append(
-            f"| {r['run']} | {r['cells_per_diameter']:g} | {r['fluid_step']:g} | {r['window']} "
+            f"| {r['run']} | {r['cells_per_diameter']:g} | {r['fluid_step']:g} | "
+            f"{r['friction']:g} | {r['window']} "
             f"| {r['grains_elbow']:.1f} | {r['kept_fraction']:.2f} | {r['drift_speed']:.4f} | "
             f"{r['speed_median']:.4f} | {r['roll_ratio']:.2f} | {r['q6']:.3f} | "
             f"{r['crystal']:.2f} | {r['settled_max']} | {r['contacts_gg']:.0f} | "
@@ -172,6 +176,10 @@ def main():
             f"{r['step_fluid_ms']:.0f} / {r['step_ib_ms']:.0f} / {r['step_dem_ms']:.1f} | "
             f"{r['wall_s']} |")
     md += ["", "![bed](bed_resolution.png)"]
+    discussion = os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                              "bed_resolution_discussion.md")
+    if os.path.exists(discussion):
+        md += ["", open(discussion).read().rstrip()]
     with open(os.path.join(a.docs, "bed_resolution.md"), "w") as f:
         f.write("\n".join(md) + "\n")
     print("\n".join(md))
@@ -180,7 +188,7 @@ def main():
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(2, 1, figsize=(7, 5.5), sharex=True)
-    for r, style in zip(rows, ("0.5", "b-", "r-")):
+    for r, style in zip(rows, ("0.5", "b-", "r-", "g--", "m--", "c--")):
         ax[0].plot(r["t"], r["v"], style, lw=0.9, label=r["run"])
         ax[1].plot(r["t"], r["n"], style, lw=0.9, label=r["run"])
     ax[0].axhline(0.005, color="k", lw=0.5, ls="--")
