@@ -432,8 +432,10 @@ def main():
     if os.path.exists(bed):
         w("### The elbow bed under grid refinement\n")
         with open(bed) as f:
-            lines = f.read().splitlines()[1:]  # without its title
-        for line in lines:
+            text = f.read().split("\n", 1)[1].strip("\n")  # without its title
+        for line in text.splitlines():
+            if line.startswith("## "):  # its sections under this one
+                line = "#### " + line[3:]
             w(line.replace("](bed_resolution.png)", f"]({rel_fig}/bed_resolution.png)"))
         written.add("bed_resolution.png")  # kept by the clean-up of stale figures below
         w("")
