@@ -377,7 +377,11 @@ def main():
       "the wall, and an increase of 170% destroys the structure\" (at U = 0.08, 0.10 and "
       "0.16 m/s). ibdem: `scripts/analysis/mitigation.py` on the run of "
       "`cases/paper/mitigation.toml` with its default thresholds (docs/analysis.md): the "
-      "lattice = the grains settled in the elbow at t = 10 s.\n")
+      "lattice = the grains settled in the elbow at t = 10 s. The bed_ events take the elbow "
+      "bed as it is, settled or not, against its means over the second before t = 10 s, each "
+      "condition held for 0.5 s (definitions in the script's doc); they were added on "
+      "2026-12-18 after the threshold-free table below was known, with the same thresholds "
+      "(10 %, 0.01 m/s, 20 %) as the settled-lattice events, none chosen for them.\n")
     mit_out = os.path.join(study, "mitigation")
     events = []
     if mit.present and (mit.finished or not args.finished_only):

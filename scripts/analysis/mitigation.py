@@ -42,13 +42,25 @@ frame of [t, t + H] or to the end of the run; default H = 0) the condition holds
                 continuously");
   (c) break     ref_remaining(t) < --remain (default 0.20) |S_ref|: the lattice has broken up
                 and left the elbow (paper: +170 %, U = 0.16 m/s).
+The same three on the elbow bed as it is, settled or not (for a bed that creeps, where S_ref
+is empty); reference: the means over the second before t_ref (t_ref - 1 s, t_ref]; each the
+first t > t_ref from which the condition holds in every frame of [t, t + 0.5 s]:
+  (a') bed_leave  grains_elbow < (1 - --drop) x its reference mean: the bed loses grains;
+  (b') bed_slip   elbow_speed_p10, the 10th percentile of |v| over the elbow's grains, > --v-slip:
+                  nearly all of them move ("all grains on the bottom of the elbow are moving
+                  continuously");
+  (c') bed_break  elbow_contacts, grain-grain contacts with both grains in the elbow, < --remain
+                  x its reference mean ("more spaced, with a consequent decrease in the number of
+                  contacts").
+  A condition that already held in most of the reference second is flagged in the status.
 Each is reported as t, U(t) and the rise 100 (U(t) / U0 - 1) %; "not reached" (with why: the
 run ended before t_ref, no settled grain at t_ref, or the condition never met before the end)
 otherwise. The resolution is the output interval (0.05 s) and, with the paper's 1-s steps, the
 step of U: an event at t has U(t) = the velocity of the step it falls in.
 
 Outputs (in DIR, default RUN_DIR/analysis): mitigation.csv (time, U, grains, contacts_grain_grain,
-contacts_grain_wall, contacts, grains_elbow, settled_elbow, mean_speed_elbow, ref_in_pipe,
+contacts_grain_wall, contacts, grains_elbow, settled_elbow, mean_speed_elbow, elbow_speed_p10,
+elbow_contacts, ref_in_pipe,
 ref_in_elbow, ref_settled, ref_remaining, ref_speed_elbow, ref_speed_pipe, ref_contacts; the ref_
 columns are nan before t_ref), mitigation_events.csv (event, description, threshold, t, U,
 rise_percent, paper_U, paper_rise_percent, status), mitigation_summary.csv, mitigation.png
@@ -67,6 +79,7 @@ NAME = "mitigation"
 # The paper (Schnorr Filho, Lima & Franklin, Powder Technol. 395 (2022) 811-821, §4 and
 # Conclusions): event -> (U in m/s as stated in the text, rise over 0.06 m/s in % as stated).
 PAPER_EVENTS = {"leave": (0.08, 30.0), "slip": (0.10, 70.0), "break": (0.16, 170.0)}
+BED_HOLD = 0.5  # s: how long a bed event's condition must hold (outputs every 0.05 s: 11 frames)
 
 
 def inlet_velocity_fn(case):
@@ -109,14 +122,20 @@ def analyse(run, t_ref=10.0, drop=0.10, v_slip=0.01, remain=0.20, v_settle=0.005
         gw = s["contacts_grain_wall"][i] if i is not None else np.nan
         grains = s["grains"][i] if i is not None else fr.n
         spd = fr.speed()
+        cf = cmap.get(fr.step)
+        e_c = np.nan  # grain-grain contacts with both grains in the elbow
+        if cf is not None:
+            ia, ib = ir.contact_indices(fr, cf)
+            m = (cf.wall == 0) & (ia >= 0) & (ib >= 0)
+            e_c = int((elbow[ia[m]] & elbow[ib[m]]).sum())
         row = [fr.time, float(ufn(fr.time)), grains, gg, gw, gg + gw, int(elbow.sum()),
                int((settled & elbow).sum()),
-               float(spd[elbow].mean()) if elbow.any() else np.nan]
+               float(spd[elbow].mean()) if elbow.any() else np.nan,
+               float(np.percentile(spd[elbow], 10)) if elbow.any() else np.nan, e_c]
         if k_ref is not None and k >= k_ref:
             inref = np.array([g in ref_ids for g in fr.id.tolist()], bool)
             rem = inref & (elbow | settled)
             ref_c = -1
-            cf = cmap.get(fr.step)
             if cf is not None and len(ref_ids):
                 a, b = ir.contact_indices(fr, cf)
                 gg_m = (cf.wall == 0) & (a >= 0) & (b >= 0)
@@ -171,13 +190,64 @@ def analyse(run, t_ref=10.0, drop=0.10, v_slip=0.01, remain=0.20, v_settle=0.005
             else:
                 status = f"not reached by the end of the run (t = {t_end:.6g} s)"
         events.append((name, desc, thr, t_ev, u_ev, rise, pu, pr, status))
+    events += bed_events(col, times[k_ref] if k_ref is not None else np.nan, u0, drop, v_slip,
+                         remain, t_end)
     info = dict(u0=u0, t_ref=float(times[k_ref]) if k_ref is not None else np.nan,
                 n_ref=n_ref, settled_ref=settled_ref, t_end=t_end, s_range=s_range)
     return a, events, info
 
 
+def bed_events(col, t_ref, u0, drop, v_slip, remain, t_end, hold=BED_HOLD):
+    """The three events on the elbow bed as it is, settled or not (see the module's doc):
+    reference = the means over (t_ref - 1 s, t_ref]; each event the first t > t_ref from which
+    its condition holds in every frame of [t, t + hold]. Rows as analyse()'s events."""
+    out = []
+    t = col["time"]
+    ref = (t > t_ref - 1.0 - 1e-9) & (t <= t_ref + 1e-9) if np.isfinite(t_ref) else t < -1
+    with np.errstate(invalid="ignore"):
+        n0 = float(np.nanmean(col["grains_elbow"][ref])) if ref.any() else np.nan
+        c0 = float(np.nanmean(col["elbow_contacts"][ref])) if ref.any() else np.nan
+    conds = {
+        "bed_leave": (f"grains in the elbow < (1 - {drop:g}) x their mean over the second "
+                      "before t_ref", f"{(1 - drop) * n0:.6g} grains",
+                      lambda c: c["grains_elbow"] < (1 - drop) * n0, "leave"),
+        "bed_slip": (f"10th percentile of |v| of the elbow's grains > {v_slip:g} m/s (nearly "
+                     "all of them moving)", f"{v_slip:g} m/s",
+                     lambda c: c["elbow_speed_p10"] > v_slip, "slip"),
+        "bed_break": (f"grain-grain contacts within the elbow < {remain:g} x their mean over "
+                      "the second before t_ref", f"{remain * c0:.6g} contacts",
+                      lambda c: c["elbow_contacts"] < remain * c0, "break"),
+    }
+    for name, (desc, thr, cond, paper) in conds.items():
+        pu, pr = PAPER_EVENTS[paper]
+        t_ev = u_ev = rise = np.nan
+        if not ref.any():
+            status = f"not reached: the run ended at t = {t_end:.6g} s, before t_ref"
+        else:
+            with np.errstate(invalid="ignore"):
+                ok = cond(col)
+            before = float(ok[ref].mean())
+            after = ok & (t > t_ref + 1e-9)
+            hit = [j for j in np.flatnonzero(after)
+                   if ok[(t >= t[j] - 1e-9) & (t <= t[j] + hold + 1e-9)].all()
+                   and t[j] + hold <= t_end + 1e-9]
+            if hit:
+                j = hit[0]
+                t_ev, u_ev = float(t[j]), float(col["U"][j])
+                rise = 100.0 * (u_ev / u0 - 1.0)
+                status = "reached"
+            else:
+                status = f"not reached by the end of the run (t = {t_end:.6g} s)"
+            if before > 0.5:
+                status += (f"; the condition already held in {100 * before:.0f} % of the "
+                           "reference second (before any rise)")
+        out.append((name, desc, thr, t_ev, u_ev, rise, pu, pr, status))
+    return out
+
+
 COLUMNS = ["time", "U", "grains", "contacts_grain_grain", "contacts_grain_wall", "contacts",
-           "grains_elbow", "settled_elbow", "mean_speed_elbow", "ref_in_pipe", "ref_in_elbow",
+           "grains_elbow", "settled_elbow", "mean_speed_elbow", "elbow_speed_p10",
+           "elbow_contacts", "ref_in_pipe", "ref_in_elbow",
            "ref_settled", "ref_remaining", "ref_speed_elbow", "ref_speed_pipe", "ref_contacts"]
 EVENT_COLUMNS = ["event", "description", "threshold", "t", "U", "rise_percent", "paper_U",
                  "paper_rise_percent", "status"]
@@ -188,7 +258,7 @@ def run(run, out, t_ref=10.0, drop=0.10, v_slip=0.01, remain=0.20, v_settle=0.00
     a, events, info = analyse(run, t_ref, drop, v_slip, remain, v_settle, t_settle, margin,
                               hold)
     int_cols = {"grains", "contacts_grain_grain", "contacts_grain_wall", "contacts",
-                "grains_elbow", "settled_elbow", "ref_in_pipe", "ref_in_elbow", "ref_settled",
+                "grains_elbow", "settled_elbow", "elbow_contacts", "ref_in_pipe", "ref_in_elbow", "ref_settled",
                 "ref_remaining", "ref_contacts"}
     rows = [[int(v) if (c in int_cols and np.isfinite(v)) else v for c, v in zip(COLUMNS, r)]
             for r in a]
@@ -234,13 +304,15 @@ def plot(run, a, events, info, path, v_slip):
     ax[2].axhline(v_slip, color="m", ls=":", lw=0.8, label=f"v_slip = {v_slip:g} m/s")
     ax[2].set_ylabel("speed (m/s)")
     ax[2].set_xlabel("t (s)")
-    colours = {"leave": "orange", "slip": "red", "break": "purple"}
+    colours = {"leave": "orange", "slip": "red", "break": "purple", "bed_leave": "orange",
+               "bed_slip": "red", "bed_break": "purple"}
     for x in ax:
         if np.isfinite(info["t_ref"]):
             x.axvline(info["t_ref"], color="0.3", ls="--", lw=0.8)
         for name, _, _, t_ev, u_ev, rise, _, pr, _ in events:
             if np.isfinite(t_ev):
                 x.axvline(t_ev, color=colours[name], lw=1.0,
+                          ls=":" if name.startswith("bed_") else "-",
                           label=f"{name}: t = {t_ev:.2f} s, {rise:+.0f} % (paper {pr:+.0f} %)"
                           if x is ax[1] else None)
         x.legend(fontsize=7, loc="upper left")

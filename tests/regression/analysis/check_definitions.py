@@ -20,7 +20,13 @@ analysis_runs.sh; no run needed). Oracles:
    constant speed gives one complete crossing with that speed;
  - the elbow bed's motion (settled.bed_drift) over 3 s: of three grains in the elbow region at
    its start, one resting, one creeping along the axis at 0.002 m/s and one carried into the
-   vertical leg, 2/3 are kept and their median drift is 0.001 m/s, to 1e-12.
+   vertical leg, 2/3 are kept and their median drift is 0.001 m/s, to 1e-12;
+ - the mitigation's bed events (mitigation.bed_events) on synthetic columns, outputs every
+   0.05 s, t_ref = 10 s, U = 0.06 + 0.01 k m/s in the k-th second after 10 s: 100 grains in the elbow
+   until 11.5 s, then 85 (a one-frame dip to 80 at 10.5 s must not count: the 0.5-s hold);
+   10th-percentile speed 0.005 m/s until 12 s, then 0.02; 200 elbow contacts until 13 s, then
+   30: bed_leave at 11.55 s (U 0.08 m/s), bed_slip at 12.05 s (0.09), bed_break at 13.05 s
+   (0.10); and a slip condition true all along is flagged as holding before the rise.
 """
 import math
 import os
@@ -31,6 +37,7 @@ import numpy as np
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(here, "..", "..", "..", "scripts", "analysis"))
 import ibdem_run as ir  # noqa: E402
+import mitigation  # noqa: E402
 import pipe_geometry  # noqa: E402
 import region_speeds  # noqa: E402
 import settled  # noqa: E402
@@ -133,6 +140,22 @@ frames = [frame(tt, [1, 2, 3], [[0.06, 0, 0], [0.052 + 0.002 * tt, 0, 0],
 kept, drift, n0, t0 = settled.bed_drift(FakeRun(), frames, lo, hi, 3.0)
 check(n0 == 3 and t0 == 1.0 and abs(kept - 2 / 3) < 1e-12 and abs(drift - 0.001) < 1e-12,
       f"bed drift: {n0} grains at t = {t0}, kept {kept}, drift {drift} (want 3, 1, 2/3, 0.001)")
+
+tt = np.round(np.arange(8.0, 15.0001, 0.05), 10)
+col = {"time": tt, "U": np.where(tt < 10, 0.06, 0.06 + 0.01 * np.ceil(tt - 10 - 1e-9)),
+       "grains_elbow": np.where(tt < 11.5 + 1e-9, 100.0, 85.0),
+       "elbow_speed_p10": np.where(tt < 12 + 1e-9, 0.005, 0.02),
+       "elbow_contacts": np.where(tt < 13 + 1e-9, 200.0, 30.0)}
+col["grains_elbow"][np.argmin(np.abs(tt - 10.5))] = 80.0
+ev = {e[0]: e for e in mitigation.bed_events(col, 10.0, 0.06, 0.10, 0.01, 0.20, 15.0)}
+want = {"bed_leave": (11.55, 0.08), "bed_slip": (12.05, 0.09), "bed_break": (13.05, 0.10)}
+for name, (t_w, u_w) in want.items():
+    e = ev[name]
+    check(abs(e[3] - t_w) < 1e-9 and abs(e[4] - u_w) < 1e-12 and e[8] == "reached",
+          f"{name}: t = {e[3]}, U = {e[4]} (want {t_w}, {u_w}), {e[8]}")
+col["elbow_speed_p10"] = np.full(len(tt), 0.02)
+e = {e[0]: e for e in mitigation.bed_events(col, 10.0, 0.06, 0.10, 0.01, 0.20, 15.0)}["bed_slip"]
+check("already held" in e[8], f"bed_slip true before the rise flagged: {e[8]}")
 
 if failures:
     print(f"{len(failures)} definition check(s) failed")
