@@ -31,8 +31,9 @@ Outputs: settled.csv (time, grains_elbow, settled_elbow, settled_pipe, mean_z_gg
 max_z_gg, mean_neighbours, mean_q6, fraction_z_ge6, fraction_crystal; the means and fractions
 are over the settled grains in the elbow, nan when there are none; then over the whole elbow bed:
 elbow_speed_median, elbow_speed_p10, elbow_mean_q6, elbow_fraction_crystal,
-elbow_roll_ratio_median = |omega| r / |v|), settled_summary.csv (also the bed's drift speed
-along the pipe over the last --drift-window s),
+elbow_roll_ratio_median = |omega| r / |v|), settled_summary.csv (also, over the last --drift-window s, the bed's drift
+speed along the pipe and how much of the Coulomb limit its contacts use: the fraction of its
+wall and grain-grain contacts at |F_t| >= 0.95 mu |F_n| and the median |F_t| / (mu |F_n|)),
 settled.png.
 """
 import os
@@ -141,6 +142,44 @@ def bed_drift(run, frames, lo, hi, window):
     return len(kept) / len(pick), drift, len(pick), start.time
 
 
+def mobilisation(run, frames, cmap, lo, hi, window):
+    """How much of the Coulomb limit the elbow bed's contacts use over the last `window` s:
+    per contact of a grain in the elbow [lo, hi] (arc length), m = |F_t| / (mu |F_n|), mu the
+    pair's friction (grain-wall: the smaller of the particles' and the wall's). Returns, for
+    grain-wall and grain-grain contacts, the fraction at the limit (m >= 0.95: sliding; the
+    LIGGGHTS cap lets the damping push m slightly above 1) and the median m; nan without
+    contact files with tangential forces."""
+    case = run.case
+    mu_p = float(case.get("particles", {}).get("friction", 0.25))
+    mu_w = min(mu_p, float(case.get("wall", {}).get("friction", mu_p)))
+    if not frames:
+        return [np.nan] * 4
+    t_end = frames[-1].time
+    m_w, m_g = [], []
+    for fr in frames:
+        if fr.time < t_end - window - 1e-9 or not fr.n:
+            continue
+        cf = cmap.get(fr.step)
+        if cf is None or "tangential_force" not in cf.extra:
+            continue
+        ft = np.linalg.norm(np.asarray(cf.extra["tangential_force"]).reshape(-1, 3), axis=1)
+        fn = np.abs(cf.normal_force)
+        i, _ = ir.contact_indices(fr, cf)
+        s_arc, _, _ = run.pipe.locate(fr.x)
+        ok = (i >= 0) & (fn > 0)
+        inb = np.zeros(len(i), bool)
+        inb[ok] = (s_arc[i[ok]] >= lo) & (s_arc[i[ok]] <= hi)
+        w = inb & (cf.wall == 1)
+        g = inb & (cf.wall == 0)
+        m_w += list(ft[w] / (mu_w * fn[w]))
+        m_g += list(ft[g] / (mu_p * fn[g]))
+    out = []
+    for m in (m_w, m_g):
+        m = np.array(m)
+        out += [float((m >= 0.95).mean()), float(np.median(m))] if len(m) else [np.nan] * 2
+    return out
+
+
 def run(run, out, v_settle=0.005, t_settle=0.5, margin=None, r_cut=1.2, drift_window=3.0):
     frames = run.particle_frames()
     cmap = {c.step: c for c in run.contact_frames()}
@@ -211,6 +250,16 @@ def run(run, out, v_settle=0.005, t_settle=0.5, margin=None, r_cut=1.2, drift_wi
          f"{drift_window} s later (a resting lattice: ~1)"),
         ("elbow_drift_speed_median", drift, "m/s",
          "median arc-length drift (s_end - s_start) / T of those kept (a resting lattice: ~0)"),
+    ]
+    mob = mobilisation(run, frames, cmap, lo, hi, drift_window)
+    summary += [
+        ("elbow_wall_contacts_at_limit", mob[0], "-",
+         f"over the last {drift_window} s, the fraction of the elbow grains' wall contacts at "
+         "the Coulomb limit, |F_t| >= 0.95 mu |F_n| (sliding)"),
+        ("elbow_wall_mobilisation_median", mob[1], "-", "median |F_t| / (mu |F_n|) of those"),
+        ("elbow_grain_contacts_at_limit", mob[2], "-",
+         "the same for their grain-grain contacts"),
+        ("elbow_grain_mobilisation_median", mob[3], "-", "median |F_t| / (mu |F_n|) of those"),
     ]
     ir.write_summary(os.path.join(out, NAME + "_summary.csv"), summary)
 

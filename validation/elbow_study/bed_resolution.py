@@ -16,7 +16,9 @@ those still there at its end (a resting lattice: ~1); drift: the median arc-leng
 those kept (a resting lattice: ~0); median |v| of the elbow's grains (mean over the window's
 frames); roll ratio |omega| r / |v| (1 rolling, 0 sliding), last frame; mean q6 and the
 crystal-like fraction (N_b >= 6, q6 >= 0.45) of the whole elbow bed, last frame; settled grains
-(|v| < 5 mm/s for 0.5 s) in the elbow, largest over the run; grain-grain contacts in the whole
+(|v| < 5 mm/s for 0.5 s) in the elbow, largest over the run; the fraction of the elbow grains'
+wall and grain-grain contacts at the Coulomb limit (|F_t| >= 0.95 mu |F_n|: sliding) over the
+window; grain-grain contacts in the whole
 pipe, mean over the window; the fluid's force on the elbow's grains (outputs' fluid_force),
 its component along the local centreline tangent and its magnitude, each over a grain's
 buoyant weight W = (rho_s - rho_f) V g, mean over the grains and frames of the window (a grain
@@ -132,6 +134,8 @@ def measures(name, run, analysis, drift):
         q6=float(s["elbow_mean_q6_end"]),
         crystal=float(s["elbow_fraction_crystal_end"]),
         settled_max=int(float(s["settled_elbow_max"])),
+        wall_at_limit=float(s.get("elbow_wall_contacts_at_limit", "nan")),
+        grain_at_limit=float(s.get("elbow_grain_contacts_at_limit", "nan")),
         contacts_gg=float(np.mean(ser["contacts_grain_grain"][ws])),
         grains_pipe=float(np.mean(ser["grains"][ws])),
         fluid_axial_over_w=push_axial, fluid_mag_over_w=push_mag,
@@ -171,6 +175,7 @@ def main():
                 shutil.copyfile(os.path.join(src, f), os.path.join(dst, os.path.basename(f)))
     keys = ["run", "cells_per_diameter", "fluid_step", "friction", "window", "grains_elbow", "kept_fraction",
             "drift_speed", "speed_median", "roll_ratio", "q6", "crystal", "settled_max",
+            "wall_at_limit", "grain_at_limit",
             "contacts_gg", "grains_pipe", "fluid_axial_over_w", "fluid_mag_over_w", "step_fluid_ms", "step_ib_ms", "step_dem_ms", "wall_s"]
     os.makedirs(a.docs, exist_ok=True)
     ir.write_csv(os.path.join(a.docs, "bed_resolution.csv"), keys,
@@ -187,16 +192,18 @@ def main():
           "fraction ~1 and drift ~0.", "",
           "| run | cells/d | dt (s) | friction | window (s) | grains in the elbow | kept fraction | drift "
           "(m/s) | median \\|v\\| (m/s) | roll ratio | q6 | crystal-like | settled (max) | "
+          "wall / grain contacts at the Coulomb limit | "
           "contacts g-g | fluid force along the pipe / W | \\|fluid force\\| / W | "
           "fluid / IB / DEM ms per step | wall s |",
-          "|" + "---|" * 18]
+          "|" + "---|" * 19]
     for r in rows:
         md.append(
             f"| {r['run']} | {r['cells_per_diameter']:g} | {r['fluid_step']:g} | "
             f"{r['friction']:g} | {r['window']} "
             f"| {r['grains_elbow']:.1f} | {r['kept_fraction']:.2f} | {r['drift_speed']:.4f} | "
             f"{r['speed_median']:.4f} | {r['roll_ratio']:.2f} | {r['q6']:.3f} | "
-            f"{r['crystal']:.2f} | {r['settled_max']} | {r['contacts_gg']:.0f} | "
+            f"{r['crystal']:.2f} | {r['settled_max']} | "
+            f"{r['wall_at_limit']:.2f} / {r['grain_at_limit']:.2f} | {r['contacts_gg']:.0f} | "
             f"{r['fluid_axial_over_w']:.3f} | {r['fluid_mag_over_w']:.3f} | "
             f"{r['step_fluid_ms']:.0f} / {r['step_ib_ms']:.0f} / {r['step_dem_ms']:.1f} | "
             f"{r['wall_s']} |")

@@ -26,7 +26,11 @@ analysis_runs.sh; no run needed). Oracles:
    until 11.5 s, then 85 (a one-frame dip to 80 at 10.5 s must not count: the 0.5-s hold);
    10th-percentile speed 0.005 m/s until 12 s, then 0.02; 200 elbow contacts until 13 s, then
    30: bed_leave at 11.55 s (U 0.08 m/s), bed_slip at 12.05 s (0.09), bed_break at 13.05 s
-   (0.10); and a slip condition true all along is flagged as holding before the rise.
+   (0.10); and a slip condition true all along is flagged as holding before the rise;
+ - the elbow bed's use of the Coulomb limit (settled.mobilisation), mu = 0.25: of two wall
+   contacts of elbow grains with |F_t| = 0.25 and 0.1 |F_n| one is at the limit (fraction 1/2,
+   median m = (1 + 0.4) / 2 = 0.7); a grain-grain contact between them with |F_t| = 0.2 |F_n|
+   gives m = 0.8, not at the limit; a contact of a grain outside the elbow is not counted.
 """
 import math
 import os
@@ -156,6 +160,22 @@ for name, (t_w, u_w) in want.items():
 col["elbow_speed_p10"] = np.full(len(tt), 0.02)
 e = {e[0]: e for e in mitigation.bed_events(col, 10.0, 0.06, 0.10, 0.01, 0.20, 15.0)}["bed_slip"]
 check("already held" in e[8], f"bed_slip true before the rise flagged: {e[8]}")
+
+class FakeRunMu(FakeRun):
+    case = {"particles": {"friction": 0.25}, "wall": {"friction": 0.25}}
+
+
+xs = [[0.06, 0.0, -0.009], [0.06, 0.0, -0.003], [0.01, 0.0, -0.009]]  # two in the elbow, one not
+fr = frame(1.0, [1, 2, 3], xs, [[0, 0, 0]] * 3)
+x = np.array(xs, float)
+cf = ir.ContactFrame(time=1.0, step=fr.step, p0=x[[0, 1, 0, 2]],
+                     p1=np.array([[0.06, 0, -0.0127], [0.06, 0, -0.0127], x[1], [0.01, 0, -0.0127]]),
+                     normal_force=np.array([1.0, 2.0, 1.0, 1.0]), wall=np.array([1, 1, 0, 1]),
+                     extra={"tangential_force": np.array([[0.25, 0, 0], [0, 0.2, 0], [0, 0, 0.2],
+                                                          [0.25, 0, 0]])})
+mob = settled.mobilisation(FakeRunMu(), [fr], {fr.step: cf}, lo, hi, 1.0)
+check(abs(mob[0] - 0.5) < 1e-12 and abs(mob[1] - 0.7) < 1e-12 and mob[2] == 0.0
+      and abs(mob[3] - 0.8) < 1e-12, f"mobilisation: {mob} (want 0.5, 0.7, 0, 0.8)")
 
 if failures:
     print(f"{len(failures)} definition check(s) failed")
