@@ -355,6 +355,17 @@ def track(frames):
     return {g: (np.array(a), np.array(b)) for g, (a, b) in hist.items()}
 
 
+def machine():
+    """The CPU model and the core count of this machine, for the tables' provenance."""
+    cpu = "?"
+    with open("/proc/cpuinfo") as f:
+        for line in f:
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    return f"{cpu}, {os.cpu_count()} cores"
+
+
 def read_csv_rows(path):
     """The data rows of a CSV file written by write_csv (header skipped), as lists of text."""
     with open(path, newline="") as f:

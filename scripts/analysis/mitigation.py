@@ -126,8 +126,8 @@ def analyse(run, t_ref=10.0, drop=0.10, v_slip=0.01, remain=0.20, v_settle=0.005
         e_c = np.nan  # grain-grain contacts with both grains in the elbow
         if cf is not None:
             ia, ib = ir.contact_indices(fr, cf)
-            m = (cf.wall == 0) & (ia >= 0) & (ib >= 0)
-            e_c = int((elbow[ia[m]] & elbow[ib[m]]).sum())
+            gg_m = (cf.wall == 0) & (ia >= 0) & (ib >= 0)
+            e_c = int((elbow[ia[gg_m]] & elbow[ib[gg_m]]).sum())
         row = [fr.time, float(ufn(fr.time)), grains, gg, gw, gg + gw, int(elbow.sum()),
                int((settled & elbow).sum()),
                float(spd[elbow].mean()) if elbow.any() else np.nan,
@@ -137,9 +137,7 @@ def analyse(run, t_ref=10.0, drop=0.10, v_slip=0.01, remain=0.20, v_settle=0.005
             rem = inref & (elbow | settled)
             ref_c = -1
             if cf is not None and len(ref_ids):
-                a, b = ir.contact_indices(fr, cf)
-                gg_m = (cf.wall == 0) & (a >= 0) & (b >= 0)
-                ref_c = int((inref[a[gg_m]] & inref[b[gg_m]]).sum())
+                ref_c = int((inref[ia[gg_m]] & inref[ib[gg_m]]).sum())
             elif cf is not None:
                 ref_c = 0
             row += [int(inref.sum()), int((inref & elbow).sum()), int((inref & settled).sum()),

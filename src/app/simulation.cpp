@@ -214,6 +214,23 @@ void Simulation::write_checkpoint() {
   store.commit(file, 3);
 }
 
+// The DEM state (clock, grains, contact histories) and the insertion sequence of a checkpoint.
+void Simulation::restore_grains(const io::ArchiveReader& ar) {
+  dem::DemState s;
+  s.time = ar.read_value<double>("dem.time");
+  s.step_count = ar.read_value<std::uint64_t>("dem.step_count");
+  s.next_id = ar.read_value<std::uint64_t>("dem.next_id");
+  s.neighbours_valid = ar.read_value<std::uint8_t>("dem.neighbours_valid") != 0;
+  s.particles.wall_slots = ar.read_value<std::int32_t>("dem.wall_slots");
+  for_each_particle_array(s.particles, [&](const char* name, auto& v) {
+    using T = typename std::decay_t<decltype(v)>::value_type;
+    v = ar.read<T>(name);
+  });
+  s.pairs = ar.read<dem::PairHistory>("dem.pairs");
+  dem_->set_state(s);
+  if (inserter_) inserter_->set_state(ar.read_value<dem::InserterState>("insertion.state"));
+}
+
 void Simulation::restore(const fs::path& state_file) {
   io::ArchiveReader ar(state_file);
   const io::Case stored = io::read_case(ar.case_text());
@@ -262,19 +279,7 @@ void Simulation::restore(const fs::path& state_file) {
               " s (it agrees with the checkpoint's up to then)");
   exited_outlet_ = ar.read_value<std::uint64_t>("sim.exited_outlet");
   exited_inlet_ = ar.read_value<std::uint64_t>("sim.exited_inlet");
-  dem::DemState s;
-  s.time = ar.read_value<double>("dem.time");
-  s.step_count = ar.read_value<std::uint64_t>("dem.step_count");
-  s.next_id = ar.read_value<std::uint64_t>("dem.next_id");
-  s.neighbours_valid = ar.read_value<std::uint8_t>("dem.neighbours_valid") != 0;
-  s.particles.wall_slots = ar.read_value<std::int32_t>("dem.wall_slots");
-  for_each_particle_array(s.particles, [&](const char* name, auto& v) {
-    using T = typename std::decay_t<decltype(v)>::value_type;
-    v = ar.read<T>(name);
-  });
-  s.pairs = ar.read<dem::PairHistory>("dem.pairs");
-  dem_->set_state(s);
-  if (inserter_) inserter_->set_state(ar.read_value<dem::InserterState>("insertion.state"));
+  restore_grains(ar);
   if (fluid_) {
     fluid::FluidState f;
     for (int c = 0; c < 3; ++c) {
@@ -354,22 +359,10 @@ void Simulation::start_from(const fs::path& from) {
                      "that run inserted no grains, so its insertion sequence cannot go on; "
                      "set insertion.rate = 0 or start from a run with grains");
 
-  // The grains and the insertion sequence, as a restart reads them.
-  dem::DemState s;
-  s.time = t0;
-  s.step_count = ar.read_value<std::uint64_t>("dem.step_count");
-  s.next_id = ar.read_value<std::uint64_t>("dem.next_id");
-  s.neighbours_valid = ar.read_value<std::uint8_t>("dem.neighbours_valid") != 0;
-  s.particles.wall_slots = ar.read_value<std::int32_t>("dem.wall_slots");
-  for_each_particle_array(s.particles, [&](const char* name, auto& v) {
-    using T = typename std::decay_t<decltype(v)>::value_type;
-    v = ar.read<T>(name);
-  });
-  s.pairs = ar.read<dem::PairHistory>("dem.pairs");
-  // The held fluid force (external_force) is the other run's; this run's first coupled step
-  // replaces it before any DEM sub-step.
-  dem_->set_state(s);
-  if (inserter_) inserter_->set_state(ar.read_value<dem::InserterState>("insertion.state"));
+  // The grains and the insertion sequence, as a restart reads them. The held fluid force
+  // (external_force) is the other run's; this run's first coupled step replaces it before any
+  // DEM sub-step.
+  restore_grains(ar);
 
   if (fluid_) {
     fluid::FluidState f = fluid_->state();
@@ -390,7 +383,7 @@ void Simulation::start_from(const fs::path& from) {
   }
   fluid_step_ = static_cast<std::uint64_t>(n);
   log_.info("initial.from: " + fs::absolute(state_file).string() + ", t = " +
-            io::format_number(t0) + " s, " + std::to_string(s.particles.size()) + " grains");
+            io::format_number(t0) + " s, " + std::to_string(dem_->particles().size()) + " grains");
 }
 
 // --- outputs -----------------------------------------------------------------------------------

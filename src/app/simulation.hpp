@@ -30,6 +30,7 @@
 #include "dem/insertion/inserter.hpp"
 #include "fluid/fluid_solver.hpp"
 #include "fluid/pipe_grid.hpp"
+#include "io/checkpoint/archive.hpp"
 #include "io/config/case.hpp"
 #include "io/series/csv_series.hpp"
 #include "io/vtk/pvd_series.hpp"
@@ -73,6 +74,8 @@ class Simulation {
   void open_outputs(bool restarting, double restart_time);
   void write_output();
   void write_checkpoint();
+  /// The DEM state and the insertion sequence of a checkpoint (restore and start_from).
+  void restore_grains(const io::ArchiveReader& ar);
   void record_exits();
   void advance_fluid();
   const fluid::StepReport& solver_step(double dt_max);
