@@ -41,10 +41,12 @@ increase over its time span; err = std(batch rates, ddof = 1) / sqrt(batches) (n
 than 2 batches of at least 2 outputs each).
 
 Fit (at least 2 runs): ordinary (unweighted) least squares Gamma = a U + b and Gamma = a U
-(through the origin), over the runs that carry grains through the outlet in their window
-(outlet_rate > 0; a run without is still filling the pipe, and its inserted rate is no
-Gamma_max), for the inserted rate, the outlet rate (of those, the steady runs only) and the net
-rate, and for the paper's three saturated rates of Table 3 (for reference).
+(through the origin). The headline is `inserted_steady`: the inserted rate of the steady runs
+that carry grains through the outlet (steady = 1 and outlet_rate > 0); a run that is not steady
+gives the rate of a transient, not Gamma_max. For comparison: `inserted` and `net` over every
+run that carries grains through the outlet in its window (outlet_rate > 0, steady or not; a run
+without is still filling the pipe), `outlet` (the outlet rate of the steady runs), and the
+paper's three saturated rates of Table 3 (`paper_table3`, for reference).
 R^2 = 1 - SS_res / SS_tot with SS_tot about the mean of Gamma for both models (so the
 no-intercept R^2 is comparable and can be negative). With fewer than 2 runs (or points) the fit
 is skipped with a message.
@@ -224,7 +226,9 @@ def main(argv=None):
     # grains through it: its inserted rate is no Gamma_max, so it is left out of every fit
     carrying = [r for r in rows if r["outlet_rate"] > 0]
     u = [r["U"] for r in carrying]
-    sets = [("inserted", u, [r["inserted_rate"] for r in carrying]),
+    steady = [r for r in carrying if r["steady"]]
+    sets = [("inserted_steady", [r["U"] for r in steady], [r["inserted_rate"] for r in steady]),
+            ("inserted", u, [r["inserted_rate"] for r in carrying]),
             ("outlet", [r["U"] for r in carrying if r["steady"]],
              [r["outlet_rate"] for r in carrying if r["steady"]]),
             ("net", u, [r["net_rate"] for r in carrying]),
@@ -235,7 +239,7 @@ def main(argv=None):
         fitted[q] = f
         if not f:
             msg = (f"fit skipped: {len(uu)} point(s) (needs >= 2"
-                   + (" steady runs with outlet exits" if q == "outlet"
+                   + (" steady runs with outlet exits" if q in ("outlet", "inserted_steady")
                       else " runs with outlet exits") + ")")
             print(f"{q}: {msg}")
             fits.append((q, "a U + b", np.nan, "1/m", np.nan, "1/s", np.nan, len(uu), msg))
@@ -282,11 +286,13 @@ def plot(rows, fitted, path):
             if sel.any():
                 ax.errorbar(u[sel], g[sel], yerr=np.nan_to_num(e[sel]), fmt=mk, color=col,
                             mfc=mfc, capsize=3, label=lab + suffix)
-        f = fitted.get(q)
-        if f:
-            a, b, r2 = f[0][1], f[0][2], f[0][3]
-            ax.plot(us, a * us + b, "-", color=col, lw=0.8,
-                    label=f"fit of the {q} rate: {a:.0f} U {b:+.1f} (R² {r2:.3f})")
+        for fq, ls, what in (((q + "_steady", "-", "steady runs"), (q, "--", "all runs"))
+                             if q == "inserted" else ((q, "-", "steady runs"),)):
+            f = fitted.get(fq)
+            if f:
+                a, b, r2 = f[0][1], f[0][2], f[0][3]
+                ax.plot(us, a * us + b, ls, color=col, lw=0.8,
+                        label=f"fit of the {q} rate, {what}: {a:.0f} U {b:+.1f} (R² {r2:.3f})")
     pu, pg = zip(*PAPER_SATURATED)
     ax.plot(pu, pg, "r*", ms=11, label="paper (Table 3, saturated)")
     f = fitted.get("paper_table3")

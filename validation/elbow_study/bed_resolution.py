@@ -28,7 +28,6 @@ load plus the uphill part of W).
 Usage: bed_resolution.py --source DIR --runs DIR --drift S --docs DIR
 """
 import argparse
-import datetime
 import os
 import re
 import sys
@@ -38,6 +37,10 @@ import numpy as np
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
                                 "scripts", "analysis"))
 import ibdem_run as ir  # noqa: E402
+
+ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+import docs_gen as dg  # noqa: E402
 
 
 def summary(path):
@@ -131,48 +134,77 @@ def measures(name, run, analysis, drift):
         n=t["grains_elbow"])
 
 
+KEYS = ["run", "cells_per_diameter", "fluid_step", "friction", "window", "grains_elbow",
+        "kept_fraction", "drift_speed", "speed_median", "roll_ratio", "q6", "crystal",
+        "settled_max", "wall_at_limit", "grain_at_limit", "contacts_gg", "grains_pipe",
+        "fluid_axial_over_w", "fluid_mag_over_w", "step_fluid_ms", "step_ib_ms", "step_dem_ms",
+        "wall_s"]
+SOURCE_ROW = "Case II itself (6 cells/d, continuous)"
+
+
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--source", required=True)
-    ap.add_argument("--runs", required=True)
+    ap = argparse.ArgumentParser(description="The bed-resolution table and page. With --runs: "
+                                 "measure the run folders, store their small tables under "
+                                 "DOCS/runs/bed_resolution/ and write the page; with --stored: "
+                                 "write the page from the stored DOCS/bed_resolution.csv and "
+                                 "DOCS/runs/ alone (no run folders; the figure is kept as it is: "
+                                 "it needs the source run's settled.csv, which is not stored).")
+    ap.add_argument("--source")
+    ap.add_argument("--runs")
+    ap.add_argument("--stored", action="store_true")
     ap.add_argument("--drift", type=float, default=2.0)
     ap.add_argument("--docs", required=True)
     ap.add_argument("extra", nargs="*", help="more runs in RUNS (e.g. mu0.35), each a row")
     a = ap.parse_args()
-    rows = [measures("Case II itself (6 cells/d, continuous)", a.source,
-                     os.path.join(a.runs, "source_analysis"), a.drift)]
-    for n in ["cpd6", "cpd12"] + a.extra:
-        d = os.path.join(a.runs, n)
-        if os.path.exists(os.path.join(d, "analysis", "settled_summary.csv")):
-            rows.append(measures(n, d, os.path.join(d, "analysis"), a.drift))
-    # the small tables of each continuation, kept in git (the run folders are not)
-    import shutil
-    for n in ["cpd6", "cpd12"] + a.extra:
-        src = os.path.join(a.runs, n)
-        dst = os.path.join(a.docs, "runs", "bed_resolution", n)
-        if not os.path.isdir(src):
-            continue
-        os.makedirs(dst, exist_ok=True)
-        for f in ("case.toml", "wall_time.txt", "series.csv",
-                  os.path.join("analysis", "settled.csv"),
-                  os.path.join("analysis", "settled_summary.csv")):
-            if os.path.isfile(os.path.join(src, f)):
-                shutil.copyfile(os.path.join(src, f), os.path.join(dst, os.path.basename(f)))
-    keys = ["run", "cells_per_diameter", "fluid_step", "friction", "window", "grains_elbow", "kept_fraction",
-            "drift_speed", "speed_median", "roll_ratio", "q6", "crystal", "settled_max",
-            "wall_at_limit", "grain_at_limit",
-            "contacts_gg", "grains_pipe", "fluid_axial_over_w", "fluid_mag_over_w", "step_fluid_ms", "step_ib_ms", "step_dem_ms", "wall_s"]
-    os.makedirs(a.docs, exist_ok=True)
-    ir.write_csv(os.path.join(a.docs, "bed_resolution.csv"), keys,
-                 [[r[k] for k in keys] for r in rows])
+    if not a.stored and not (a.source and a.runs):
+        ap.error("--source and --runs, or --stored")
+    archive = os.path.join(a.docs, "runs", "bed_resolution")
+    if a.stored:
+        rows = dg.read_rows(os.path.join(a.docs, "bed_resolution.csv"))
+        for r in rows:
+            t0, t1 = (float(v) for v in str(r["window"]).split("-"))
+            r["window_s"] = f"{t1 - t0:g}"
+    else:
+        rows = [measures(SOURCE_ROW, a.source, os.path.join(a.runs, "source_analysis"), a.drift)]
+        for n in ["cpd6", "cpd12"] + a.extra:
+            d = os.path.join(a.runs, n)
+            if os.path.exists(os.path.join(d, "analysis", "settled_summary.csv")):
+                rows.append(measures(n, d, os.path.join(d, "analysis"), a.drift))
+        # the small tables of each continuation, kept in git (the run folders are not)
+        import shutil
+        for n in ["cpd6", "cpd12"] + a.extra:
+            src = os.path.join(a.runs, n)
+            dst = os.path.join(archive, n)
+            if not os.path.isdir(src):
+                continue
+            os.makedirs(dst, exist_ok=True)
+            for f in ("case.toml", "wall_time.txt", "series.csv", "provenance.json",
+                      os.path.join("analysis", "settled.csv"),
+                      os.path.join("analysis", "settled_summary.csv")):
+                if os.path.isfile(os.path.join(src, f)):
+                    shutil.copyfile(os.path.join(src, f), os.path.join(dst, os.path.basename(f)))
+        os.makedirs(a.docs, exist_ok=True)
+        ir.write_csv(os.path.join(a.docs, "bed_resolution.csv"), KEYS,
+                     [[r[k] for k in KEYS] for r in rows])
+        plot_rows = rows
+        rows = dg.read_rows(os.path.join(a.docs, "bed_resolution.csv"))  # the page: as stored
+        for r in rows:
+            r["window_s"] = f"{a.drift:g}"
+    # provenance of each row's run: the stored run folder (the source: Case II's archive)
+    prov_dirs = {SOURCE_ROW: os.path.join(a.docs, "runs", "case_II")}
+    for r in rows:
+        prov_dirs.setdefault(r["run"], os.path.join(archive, r["run"]))
+    drift = rows[-1]["window_s"]
     md = ["# The elbow bed of Case II under grid refinement", "",
-          "Generated by `validation/elbow_study/bed_resolution.sh` ("
-          + datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d") + "; "
-          + ir.machine() + ", one thread a run; each run's load in its wall_time.txt). "
+          "Generated (do not edit by hand) by `validation/elbow_study/bed_resolution.sh` from the "
+          "runs, or from the stored table `docs/elbow-study/bed_resolution.csv` by "
+          "`scripts/regenerate_docs.sh` (`validation/elbow_study/bed_resolution.py --stored "
+          "--docs docs/elbow-study`); each run's machine, threads and program below, its load in "
+          "its wall_time.txt. "
           "Both continuations start from the 10-s checkpoint of Case II (`initial.from`: the "
           "same grains, contact histories and insertion sequence; the fluid velocity "
           "resampled, the pressure afresh) and run at U = 0.06 m/s, Gamma = 50 /s; measures "
-          f"over the last {a.drift:g} s of each run (settled.py; definitions in "
+          f"over the last {drift} s of each run (settled.py; definitions in "
           "validation/elbow_study/bed_resolution.py). A resting lattice (the paper's) has kept "
           "fraction ~1 and drift ~0.", "",
           "| run | cells/d | dt (s) | friction | window (s) | grains in the elbow | kept fraction | drift "
@@ -187,19 +219,33 @@ def main():
             f"{r['friction']:g} | {r['window']} "
             f"| {r['grains_elbow']:.1f} | {r['kept_fraction']:.2f} | {r['drift_speed']:.4f} | "
             f"{r['speed_median']:.4f} | {r['roll_ratio']:.2f} | {r['q6']:.3f} | "
-            f"{r['crystal']:.2f} | {r['settled_max']} | "
+            f"{r['crystal']:.2f} | {int(r['settled_max'])} | "
             f"{r['wall_at_limit']:.2f} / {r['grain_at_limit']:.2f} | {r['contacts_gg']:.0f} | "
             f"{r['fluid_axial_over_w']:.3f} | {r['fluid_mag_over_w']:.3f} | "
             f"{r['step_fluid_ms']:.0f} / {r['step_ib_ms']:.0f} / {r['step_dem_ms']:.1f} | "
-            f"{r['wall_s']} |")
+            f"{dg.f(r['wall_s'], 0)} |")
+    md += ["", "Provenance of each run (its stored folder under docs/elbow-study/runs/: "
+           "provenance.json where the run wrote one, else its wall_time.txt):", "",
+           "| run | " + dg.PROVENANCE_HEADER[2:], "|---|---|---|---|---|"]
+    for r in rows:
+        md.append(f"| {r['run']} | " + dg.provenance_cells(dg.provenance(prov_dirs[r['run']]))
+                  + " |")
     md += ["", "![bed](bed_resolution.png)"]
-    discussion = os.path.join(os.path.dirname(os.path.abspath(__file__)),
-                              "bed_resolution_discussion.md")
-    if os.path.exists(discussion):
-        md += ["", open(discussion).read().rstrip()]
+    byname = {r["run"]: r for r in rows}
+    drag_csv = os.path.join(ROOT, "docs", "validation", "drag_convergence.csv")
+    names = dict(rows=rows, src=byname.get(SOURCE_ROW), c6=byname.get("cpd6"),
+                 c12=byname.get("cpd12"), mu35=byname.get("mu0.35"), mu5=byname.get("mu0.5"),
+                 drag=dg.read_rows(drag_csv) if os.path.exists(drag_csv) else [])
+    template = os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                            "bed_resolution_discussion.md.in")
+    if os.path.exists(template) and all(names[k] for k in ("src", "c6", "c12", "mu35", "mu5")):
+        md += ["", dg.render(template, names).rstrip()]
     with open(os.path.join(a.docs, "bed_resolution.md"), "w") as f:
         f.write("\n".join(md) + "\n")
     print("\n".join(md))
+    if a.stored:
+        return
+    rows = plot_rows
 
     import matplotlib
     matplotlib.use("Agg")
@@ -214,7 +260,7 @@ def main():
     ax[1].set_xlabel("t (s)")
     ax[0].legend(fontsize=7)
     fig.tight_layout()
-    fig.savefig(os.path.join(a.docs, "bed_resolution.png"), dpi=120)
+    fig.savefig(os.path.join(a.docs, "bed_resolution.png"), dpi=120, metadata={"Software": None})
     plt.close(fig)
 
 
