@@ -4,6 +4,15 @@ Schnorr Filho, Lima & Franklin, Powder Technol. 395 (2022) 811-821 (§4: Table 3
 
     /usr/bin/python3 scripts/report_elbow_study.py [--runs runs/paper] [--doc docs/elbow-study.md]
                                                    [--finished-only]
+    /usr/bin/python3 scripts/report_elbow_study.py --stored   # from docs/elbow-study/runs/ alone
+
+--stored (scripts/regenerate_docs.sh): no run folders; the report is written from the small
+tables this script keeps of every finished run in docs/elbow-study/runs/ (case.toml,
+wall_time.txt, series.csv, exits.csv, summary.csv, settled.csv or elbow_grains_end.txt,
+provenance.json where the run wrote one; study/: the mitigation CSVs). gamma_max.py is run again
+on the stored runs (it needs only case.toml, series.csv and exits.csv); mitigation.py needs the
+particle outputs, so its stored CSVs are used; the PNGs of the run analyses and mitigation.png
+are kept as they are (they are not regenerated from the stored tables).
 
 Called at the end of `bash validation/elbow_study/run_study.sh`. Reads DIR (--runs) holding run
 folders named like the case stems of cases/paper/ (case_I ... case_IX, gamma_max_U0.04 ...
@@ -33,7 +42,6 @@ Table 3 `table:data`, §4 and the Conclusions); every ibdem number is read from 
 """
 import argparse
 import csv
-import datetime
 import glob
 import math
 import os
@@ -44,6 +52,8 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 ANALYSIS = os.path.join(ROOT, "scripts", "analysis")
 sys.path.insert(0, ANALYSIS)
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+import docs_gen as dg  # noqa: E402
 
 # Schnorr Filho, Lima & Franklin, Powder Technol. 395 (2022) 811-821, Table 3: case, mean water
 # velocity U (m/s), pipe Reynolds number, insertion rate Gamma (particles/s), flow state, the
@@ -134,7 +144,10 @@ class RunInfo:
         self.finished = bool(self.wall)
         self.present = self.finished or self.t_last is not None
         self.summary = {}
-        for r in read_rows(os.path.join(self.path, "analysis", "summary.csv")):
+        sp = os.path.join(self.path, "analysis", "summary.csv")
+        if not os.path.exists(sp):  # a stored run (docs/elbow-study/runs/NAME/summary.csv)
+            sp = os.path.join(self.path, "summary.csv")
+        for r in read_rows(sp):
             self.summary[(r["analysis"], r["quantity"])] = r["value"]
         self.index = {r["analysis"]: r for r in read_rows(
             os.path.join(self.path, "analysis", "index.csv"))}
@@ -153,6 +166,17 @@ class RunInfo:
             return float(v)
         except (TypeError, ValueError):
             return math.nan
+
+    def grains_elbow_end(self):
+        """Grains in the elbow at the last frame: settled.csv's last row (RUN/analysis/ or the
+        stored copy), else the stored elbow_grains_end.txt; nan if neither."""
+        for p in (os.path.join(self.path, "analysis", "settled.csv"),
+                  os.path.join(self.path, "settled.csv")):
+            rows_ = read_rows(p)
+            if rows_:
+                return float(rows_[-1]["grains_elbow"])
+        v = read_kv(os.path.join(self.path, "elbow_grains_end.txt")).get("grains_elbow")
+        return float(v) if v else math.nan
 
     def png(self, analysis):
         p = os.path.join(self.path, "analysis", analysis + ".png")
@@ -198,19 +222,28 @@ def main():
                     help="the Markdown document to write (default docs/elbow-study.md)")
     ap.add_argument("--finished-only", action="store_true",
                     help="leave unfinished Gamma_max and mitigation runs out")
+    ap.add_argument("--stored", action="store_true",
+                    help="write the report from the stored tables in the document's folder "
+                    "(DOC without .md)/runs/ alone, no run folders (module doc)")
     args = ap.parse_args()
-    runs = os.path.abspath(args.runs)
     doc = os.path.abspath(args.doc)
     fig_dir = os.path.splitext(doc)[0]
+    stored = args.stored
+    runs = os.path.join(fig_dir, "runs") if stored else os.path.abspath(args.runs)
     study = os.path.join(runs, "study")
+    if stored:  # the derived tables of gamma_max.py go to a scratch folder, then to runs/study
+        import tempfile
+        scratch = tempfile.mkdtemp(prefix="report_elbow_study.")
     os.makedirs(fig_dir, exist_ok=True)
     os.makedirs(study, exist_ok=True)
     rel_fig = os.path.basename(fig_dir)
     written = set()
 
     def embed(src, name):
-        """Copy src into the figure folder as name; the Markdown image line."""
-        shutil.copyfile(src, os.path.join(fig_dir, name))
+        """Copy src into the figure folder as name (a stored report: the figure kept there as it
+        is); the Markdown image line."""
+        if src:
+            shutil.copyfile(src, os.path.join(fig_dir, name))
         written.add(name)
         return f"![{name}]({rel_fig}/{name})"
 
@@ -219,17 +252,26 @@ def main():
     mit = RunInfo(runs, "mitigation")
     md = []
     w = md.append
-    now = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
     rel_runs = (os.path.relpath(runs, ROOT) if (runs + os.sep).startswith(ROOT + os.sep)
                 else runs)
+    if stored:  # relative to the checkout the document is in (docs/elbow-study/runs)
+        rel_runs = os.path.relpath(runs, os.path.dirname(os.path.dirname(doc)))
+    all_runs = list(cases.values()) + gms + [mit]
+    dates = sorted(r.wall["finished"] for r in all_runs if r.wall.get("finished"))
+    when = (f"the runs finished {dates[0][:10]}" + (f" to {dates[-1][:10]}"
+                                                     if dates[-1][:10] != dates[0][:10] else "")
+            if dates else "finishing dates not recorded")
     w("# The paper's elbow study: ibdem beside the paper\n")
     w("Schnorr Filho, Lima & Franklin, *Resolved CFD-DEM simulations of the hydraulic conveying "
       "of coarse grains through a very-narrow elbow*, Powder Technology 395 (2022) 811–821, §4: "
-      "Table 3, Figs. 8–14. **Generated** by `scripts/report_elbow_study.py --runs "
-      f"{rel_runs}` on {now} from the run folders in `{rel_runs}/` (case files in "
-      "`cases/paper/`, analyses in docs/analysis.md); do not edit by hand. Every ibdem number "
-      "below is read from those run outputs; the paper's numbers are from its text.\n")
-    all_runs = list(cases.values()) + gms + [mit]
+      "Table 3, Figs. 8–14. **Generated** — do not edit by hand — by "
+      + ("`scripts/report_elbow_study.py --stored` (run by `scripts/regenerate_docs.sh`) from "
+         f"the stored tables of the finished runs in `{rel_runs}/`"
+         if stored else f"`scripts/report_elbow_study.py --runs {rel_runs}` from the run folders "
+         f"in `{rel_runs}/`")
+      + f" ({when}; each run's program, machine and threads in §5; case files in "
+      "`cases/paper/`, analyses in docs/analysis.md). Every ibdem number below is read from "
+      "those run outputs; the paper's numbers are from its text.\n")
     n_fin = sum(r.finished for r in all_runs)
     n_unf = sum(r.present and not r.finished for r in all_runs)
     w(f"**State**: {n_fin} of {len(all_runs)} runs finished, {n_unf} unfinished, "
@@ -296,10 +338,7 @@ def main():
         if not r.summary:
             continue
         g = lambda q: r.value("settled", q)  # noqa: E731
-        n_el = math.nan
-        rows_ = read_rows(os.path.join(r.path, "analysis", "settled.csv"))
-        if rows_:
-            n_el = float(rows_[-1]["grains_elbow"])
+        n_el = r.grains_elbow_end()
         w(f"| {case} | {fmt(n_el, 4)} | {fmt(g('settled_elbow_end'), 4)} | "
           f"{fmt(g('elbow_speed_median_end'), 3)} | {fmt(g('elbow_speed_p10_end'), 3)} | "
           f"{fmt(g('elbow_mean_q6_end'), 3)} | {fmt(g('elbow_fraction_crystal_end'), 3)} | "
@@ -319,7 +358,7 @@ def main():
       "outlet rate and the grain count; ± = standard error of 5 batch means; docs/analysis.md)."
       "\n")
     use = [r for r in gms if r.finished or (r.present and not args.finished_only)]
-    gm_out = os.path.join(study, "gamma_max")
+    gm_out = os.path.join(scratch if stored else study, "gamma_max")
     for r in gms:
         if r not in use:
             missing.append(f"{r.name}: {r.state}" + (" (left out: --finished-only)"
@@ -357,11 +396,36 @@ def main():
     else:
         w("**No Γmax run** in the run folder: nothing to compare.\n")
     if gm_fit:
-        w("Least-squares fits Γmax = a U + b and Γmax = a U (R² about the mean of Γ for both):\n")
+        lin = {f["quantity"]: f for f in gm_fit if f["model"] == "a U + b" and fmt(f["a"]) != "–"}
+        hs, ha = lin.get("inserted_steady"), lin.get("inserted")
+        if hs:
+            steady_u = ", ".join(f"{float(r['U']):.2f}" for r in gm_rows
+                                 if r["steady"] == "1" and float(r["outlet_rate"]) > 0)
+            line = (f"**Headline: Γmax = {float(hs['a']):.0f} U + {float(hs['b']):.1f} /s** "
+                    f"(U in m/s; least squares over the {hs['points']} steady runs, U = "
+                    f"{steady_u} m/s; R² {float(hs['r2']):.4f})")
+            if ha and ha["points"] != hs["points"]:
+                line += (f". Over all {ha['points']} runs that carry grains through the outlet, "
+                         f"the unsteady ones included: {float(ha['a']):.0f} U + "
+                         f"{float(ha['b']):.1f} /s (slope "
+                         f"{100 * (float(ha['a']) / float(hs['a']) - 1):+.1f} %, intercept "
+                         f"{float(ha['b']) - float(hs['b']):+.1f} /s against the headline); the "
+                         "runs that are not steady give the rates of a transient, not Γmax, so "
+                         "that fit is not the result")
+            pt = lin.get("paper_table3")
+            if pt:
+                line += (f". The paper's three Table 3 points: {float(pt['a']):.0f} U + "
+                         f"{float(pt['b']):.1f} /s")
+            w(line + ".\n")
+        w("Least-squares fits Γmax = a U + b and Γmax = a U (R² about the mean of Γ for both; "
+          "inserted_steady: the inserted rate of the steady runs, the headline; inserted and "
+          "net: every run with outlet exits, steady or not; outlet: the outlet rate of the "
+          "steady runs):\n")
         w("| rate fitted | model | a (1/m) | b (1/s) | R² | points | note |")
         w("|---|---|---|---|---|---|---|")
         for f in gm_fit:
-            q = {"paper_table3": "**paper**, Table 3 saturated rates"}.get(f["quantity"],
+            q = {"paper_table3": "**paper**, Table 3 saturated rates",
+                 "inserted_steady": "**inserted_steady** (headline)"}.get(f["quantity"],
                                                                           f["quantity"])
             w(f"| {q} | {f['model']} | {fmt(f['a'])} | {fmt(f['b'])} | {fmt(f['r2'])} | "
               f"{f['points']} | {f['message']} |")
@@ -384,7 +448,13 @@ def main():
       "(10 %, 0.01 m/s, 20 %) as the settled-lattice events, none chosen for them.\n")
     mit_out = os.path.join(study, "mitigation")
     events = []
-    if mit.present and (mit.finished or not args.finished_only):
+    if stored and mit.finished:
+        mit_out = study  # the stored CSVs of mitigation.py (it needs the particle outputs)
+        events = read_rows(os.path.join(mit_out, "mitigation_events.csv"))
+        w(f"Run: `{rel_runs}/mitigation`, {mit.state}; events from the stored "
+          f"`{rel_runs}/study/mitigation_events.csv` (mitigation.py needs the particle outputs, "
+          "which are not stored).\n")
+    elif mit.present and (mit.finished or not args.finished_only):
         os.makedirs(mit_out, exist_ok=True)
         p = run_script([os.path.join(ANALYSIS, "mitigation.py"), mit.path, "--out", mit_out])
         events = read_rows(os.path.join(mit_out, "mitigation_events.csv"))
@@ -427,7 +497,9 @@ def main():
               f"{fmt(mean('grains_elbow'), 4)} | {fmt(mean('mean_speed_elbow'), 3)} | "
               f"{fmt(mean('contacts'), 4)} | {fmt(mean('grains'), 4)} |")
         w("")
-    if events and os.path.exists(os.path.join(mit_out, "mitigation.png")):
+    if events and stored and os.path.exists(os.path.join(fig_dir, "mitigation.png")):
+        w(embed(None, "mitigation.png") + "\n")
+    elif events and os.path.exists(os.path.join(mit_out, "mitigation.png")):
         w(embed(os.path.join(mit_out, "mitigation.png"), "mitigation.png") + "\n")
 
     # The bed under grid refinement (validation/elbow_study/bed_resolution.sh writes its table
@@ -455,7 +527,11 @@ def main():
         for c in cs:
             r = cases[c]
             src = r.png(analysis)
-            if src:
+            kept = f"case_{c}_{analysis}.png"
+            if stored and os.path.exists(os.path.join(fig_dir, kept)):
+                w(f"Case {c}:\n")
+                w(embed(None, kept) + "\n")
+            elif src:
                 w(f"Case {c}:\n")
                 w(embed(src, f"case_{c}_{analysis}.png") + "\n")
             else:
@@ -473,18 +549,21 @@ def main():
     w("From each run's `wall_time.txt` (written by run_study.sh: the seconds of the call that "
       "finished the run; restarted = yes: that call continued an earlier one, whose time is not "
       "included).\n")
-    w("| run | state | simulated (s) | wall time (s) | wall time (h) | threads | machine | "
-      "finished | restarted |")
-    w("|" + "---|" * 9)
+    w("Provenance (program, machine, threads, date) from the run's provenance.json where it "
+      "wrote one, else from its wall_time.txt and log.txt; \"not recorded\" where neither "
+      "says.\n")
+    w("| run | state | simulated (s) | wall time (s) | wall time (h) | restarted | "
+      + dg.PROVENANCE_HEADER[2:])
+    w("|" + "---|" * 10)
     for r in all_runs:
         ws = r.wall.get("wall_time_s")
         try:
             wh = f"{float(ws) / 3600:.2f}"
         except (TypeError, ValueError):
             wh = "–"
+        prov = dg.provenance_cells(dg.provenance(r.path)) if r.present else "– | – | – | –"
         w(f"| {r.name} | {r.state} | {fmt(r.t_last, 4)} | {ws or '–'} | {wh} | "
-          f"{r.wall.get('threads', '–')} | {r.wall.get('machine', '–')} | "
-          f"{r.wall.get('finished', '–')} | {r.wall.get('restarted', '–')} |")
+          f"{cell(r.wall.get('restarted', '–'))} | {prov} |")
     w("")
 
     # (6) regenerate, missing ---------------------------------------------------------------------
@@ -493,29 +572,36 @@ def main():
       "(continues stopped runs), analyses, then this report\n"
       "bash validation/elbow_study/run_study.sh --jobs 2 case_II mitigation   # some runs, "
       "2 at a time\n"
-      f"/usr/bin/python3 scripts/report_elbow_study.py --runs {rel_runs}   # the report "
-      "alone\n```\n")
+      "/usr/bin/python3 scripts/report_elbow_study.py --runs runs/paper   # the report "
+      "alone, from the run folders\n"
+      "/usr/bin/python3 scripts/report_elbow_study.py --stored   # from the stored tables "
+      "alone (scripts/regenerate_docs.sh)\n```\n")
     # archive: the small tables of every finished run (run folders are not kept in git)
     arch = os.path.join(fig_dir, "runs")
     archived = []
     for r in all_runs:
         if not r.finished:
             continue
+        archived.append(r.name)
+        if stored:  # the archive is the source
+            continue
         dst = os.path.join(arch, r.name)
         os.makedirs(dst, exist_ok=True)
-        for f in ("case.toml", "wall_time.txt", "series.csv", "exits.csv",
-                  os.path.join("analysis", "summary.csv")):
+        for f in ("case.toml", "wall_time.txt", "series.csv", "exits.csv", "provenance.json",
+                  os.path.join("analysis", "summary.csv"),
+                  os.path.join("analysis", "settled.csv")):
             if os.path.isfile(os.path.join(r.path, f)):
                 shutil.copyfile(os.path.join(r.path, f),
                                 os.path.join(dst, os.path.basename(f)))
-        archived.append(r.name)
-    for sub in ("gamma_max", "mitigation"):
-        for f in glob.glob(os.path.join(study, sub, "*.csv")):
+    subs = ("gamma_max",) if stored else ("gamma_max", "mitigation")
+    for sub in subs:
+        for f in glob.glob(os.path.join(scratch if stored else study, sub, "*.csv")):
             os.makedirs(os.path.join(arch, "study"), exist_ok=True)
             shutil.copyfile(f, os.path.join(arch, "study", os.path.basename(f)))
     if archived:
         w(f"The small tables of the finished runs ({', '.join(archived)}: case.toml, "
-          f"wall_time.txt, series.csv, exits.csv, analysis/summary.csv) and the study tables "
+          f"wall_time.txt, series.csv, exits.csv, analysis/summary.csv, analysis/settled.csv, "
+          f"provenance.json where written) and the study tables "
           f"(gamma_max, mitigation CSVs) are kept in `{rel_fig}/runs/`: the run folders "
           "themselves (VTK, dumps, checkpoints) are not in git.\n")
     w("## What is missing\n")
@@ -531,6 +617,8 @@ def main():
     for p in glob.glob(os.path.join(fig_dir, "*.png")):
         if os.path.basename(p) not in written:
             os.remove(p)
+    if stored:
+        shutil.rmtree(scratch, ignore_errors=True)
     print(f"wrote {doc} ({len(written)} figures in {fig_dir}); {n_fin} runs finished, "
           f"{n_unf} unfinished")
     return 0

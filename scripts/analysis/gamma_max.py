@@ -307,7 +307,7 @@ def plot(rows, fitted, path):
     ax.set_title("Γ_max against the inlet velocity (paper Fig. 8); open markers: no steady "
                  "state reached", fontsize=9)
     fig.tight_layout()
-    fig.savefig(path, dpi=130)
+    fig.savefig(path, dpi=130, metadata={"Software": None})
     plt.close(fig)
 
 
