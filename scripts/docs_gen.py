@@ -164,3 +164,43 @@ def provenance_cells(p):
         cpu = f"{cpu}, {p['cores']} cores"
     return " | ".join(str(v).replace("|", "\\|") for v in
                       (p["version"], cpu, p["threads"], p["date_utc"]))
+
+
+# --- the provenance of a stored results table (validation pages) --------------------------------
+def results_provenance(run_dirs, machine, dates):
+    """For a table written from run folders that are not stored: a dict (version, machine,
+    threads, dates, command) from the runs' provenance.json where present, else the given
+    machine (the machine summarizing: the validation scripts run and summarize on one machine)
+    and dates; "not recorded" for what neither says."""
+    provs = [provenance(d) for d in run_dirs]
+    pj = [p for p in provs if p.get("source") == "provenance.json"]
+
+    def join(key):
+        vals = sorted({p[key] for p in pj if p[key] != NOT_RECORDED})
+        return "; ".join(vals) if vals else NOT_RECORDED
+    out = dict(version=join("version"), machine=machine, threads=join("threads"),
+               dates=dates, command=join("command"))
+    if pj:
+        cpu = join("cpu")
+        if cpu != NOT_RECORDED:
+            out["machine"] = cpu + ("" if join("cores") == NOT_RECORDED
+                                    else f", {join('cores')} cores")
+        out["runs_with_provenance_json"] = f"{len(pj)} of {len(provs)}"
+    return out
+
+
+def write_kv(path, d):
+    with open(path, "w") as fh:
+        for k, v in d.items():
+            fh.write(f"{k} = {v}\n")
+
+
+def provenance_line(d):
+    """One sentence for a page header from a results_provenance dict (or a stored .provenance
+    file read with read_kv)."""
+    get = lambda k: d.get(k, NOT_RECORDED) or NOT_RECORDED  # noqa: E731
+    s = (f"Data provenance: program version {get('version')}; machine {get('machine')}; "
+         f"threads per run {get('threads')}; run dates {get('dates')}")
+    if d.get("note"):
+        s += f" ({d['note']})"
+    return s + "."
