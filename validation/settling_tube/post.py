@@ -32,7 +32,12 @@ import os
 import platform
 import shutil
 import subprocess
+import sys
 import time
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
+                                "scripts"))
+import docs_gen as dg  # noqa: E402
 
 import matplotlib
 
@@ -478,9 +483,23 @@ def main():
               "`validation/settling_tube/run_all.sh` (stored in "
               "`validation/settling_tube/results/`). Literature values: "
               "`validation/settling_tube/data/reference.json`.\n")
-    md.append(f"Generated {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())} on {machine()}; "
-              "each run on one thread (OMP_NUM_THREADS=1) on a shared machine (load ~4-8 on 2 "
-              "cores during the runs: wall times are upper bounds).\n")
+    # provenance of the stored runs: results/provenance.txt (written when the runs are copied;
+    # the runs' own provenance.json where they wrote one)
+    prov_path = os.path.join(a.results, "provenance.txt")
+    if not a.from_results:
+        dg.write_kv(prov_path, dg.results_provenance(
+            [os.path.join(src, n) for n, c in cases.items() if c is not None],
+            machine() + " (the machine that post-processed the runs)",
+            time.strftime("%Y-%m-%d", time.gmtime()) + " (post-processing date)"))
+        for n, c in cases.items():
+            pj = os.path.join(src, n, "provenance.json")
+            if c is not None and os.path.exists(pj):
+                shutil.copy(pj, os.path.join(a.results, n, "provenance.json"))
+    prov = dg.read_kv(prov_path)
+    md.append("Do not edit by hand: regenerated from the stored runs by `scripts/regenerate_docs.sh` "
+              "(`post.py --from-results`). " + dg.provenance_line(prov) + " Each run on one "
+              "thread (OMP_NUM_THREADS=1) on a shared machine (load ~4-8 on 2 cores during the "
+              "runs: wall times are upper bounds).\n")
     md.append("## Set-up\n")
     md.append("Water (1000 kg/m³, 1e-3 Pa s), the paper's grain (d = 6 mm, ρ_s = 1140 kg/m³, "
               "E = 33 MPa, ν = 0.41, e = 0.5, μ = 0.25: dem::ParticleConfig defaults, paper "
@@ -595,7 +614,7 @@ def main():
         ax.legend(fontsize=7, loc="lower right")
         ax.grid(alpha=0.3)
         fig.tight_layout()
-        fig.savefig(os.path.join(a.docs, "settling_tube_single.png"), dpi=120)
+        fig.savefig(os.path.join(a.docs, "settling_tube_single.png"), dpi=120, metadata={"Software": None})
         plt.close(fig)
         u_t_meas = ut_val
         summary["single"] = dict(r, name=prim_name)
@@ -646,7 +665,7 @@ def main():
         ax.legend(fontsize=8, loc="lower right")
         ax.grid(alpha=0.3)
         fig.tight_layout()
-        fig.savefig(os.path.join(a.docs, "settling_tube_pack.png"), dpi=120)
+        fig.savefig(os.path.join(a.docs, "settling_tube_pack.png"), dpi=120, metadata={"Software": None})
         plt.close(fig)
     else:
         md.append("(not run)\n")
@@ -779,7 +798,7 @@ def main():
         ax.legend(fontsize=8)
         ax.grid(alpha=0.3, which="both")
         fig.tight_layout()
-        fig.savefig(os.path.join(a.docs, "settling_tube_rz.png"), dpi=120)
+        fig.savefig(os.path.join(a.docs, "settling_tube_rz.png"), dpi=120, metadata={"Software": None})
         plt.close(fig)
         fig, axs = plt.subplots(len(bed_runs), 1, figsize=(6.4, 3.2 * len(bed_runs)),
                                 squeeze=False)
@@ -801,7 +820,7 @@ def main():
             ax.legend(fontsize=7, loc="upper left")
             ax.set_title(f"{n}: bed heights (grey: averaged; red: left out)", fontsize=9)
         fig.tight_layout()
-        fig.savefig(os.path.join(a.docs, "settling_tube_bed.png"), dpi=120)
+        fig.savefig(os.path.join(a.docs, "settling_tube_bed.png"), dpi=120, metadata={"Software": None})
         plt.close(fig)
     else:
         md.append("(not run)\n")
