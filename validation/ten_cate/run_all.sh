@@ -74,5 +74,19 @@ for d in "$RUNS"/*/; do
   awk -v k="$k" -v last="$rows" 'NR == 1 || (NR - 2) % k == 0 || NR == last' "$d/series.csv" \
     > "$DOCS/series_$name.csv"
 done
+# the provenance of these runs (summarize.py prints it; docs/dev/docs.md): this machine, written
+# only when the runs were made here; each run's provenance.json where the driver wrote one
+if [[ "${SKIP_RUNS:-0}" != 1 ]]; then
+  {
+    echo "version = $(git -C "$ROOT" describe --always --dirty 2>/dev/null || echo not recorded)"
+    echo "machine = $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(nproc) cores"
+    echo "threads = 1"
+    echo "dates = $(date -u +%F) (each run's date in its summary_*.txt)"
+    echo "command = validation/ten_cate/run_all.sh"
+  } > "$DOCS/provenance.txt"
+  for d in "$RUNS"/*/; do
+    [[ -f "$d/provenance.json" ]] && cp "$d/provenance.json" "$DOCS/provenance_$(basename "$d").json"
+  done
+fi
 $PY "$ROOT/validation/ten_cate/summarize.py" --docs "$DOCS" \
   --data "$ROOT/validation/ten_cate/data" --out "$ROOT/docs/validation"

@@ -27,11 +27,17 @@ import math
 import os
 import platform
 
+import sys
+
 import numpy as np
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
+                                "scripts"))
+import docs_gen as dg  # noqa: E402
 
 CASES = ["E1", "E2", "E3", "E4"]
 NS = [6.0, 4.5, 3.0]  # h1 (finest), h2, h3
@@ -114,6 +120,61 @@ def gci(f1, f2, f3, r21, r32):
 
 def nstr(n):
     return ("%g" % n)
+
+
+def discussion_names(runs, exp, paper, run, umax):
+    """The names the discussion template (discussion.md.in) may use."""
+    def name(c, n, dt=None):
+        return "%s_N%s%s" % (c, nstr(n), "" if dt is None or dt == default_dt(c, n)
+                             else "_dt%s" % nstr(dt))
+
+    def default_dt(c, n):
+        r = run(c, n)
+        return float(r["options"]["dt"]) if r else None
+
+    def S(c, n, key, dt=None):
+        return float(runs[name(c, n, dt)]["summary"][key])
+
+    def O(c, n, key, dt=None):
+        return float(runs[name(c, n, dt)]["options"][key])
+
+    def u(c, n, dt=None):
+        return S(c, n, "u_max", dt)
+
+    def eu(c, n, dt=None):
+        return u(c, n, dt) / exp[c]["u_max_exp"] - 1.0
+
+    def ei(c, n, dt=None):
+        return u(c, n, dt) / exp[c]["u_inf"] - 1.0
+
+    def paper_err(c):
+        return abs(float(paper[c]["f1"])) / exp[c]["u_max_exp"] - 1.0
+
+    dts = sorted({float(r["options"]["dt"]) for k, r in runs.items()
+                  if r["options"]["case"] == "E4" and float(r["options"]["cells_per_diameter"])
+                  == 6.0}, reverse=True)
+
+    def halving(c, n):
+        """Change of u_max / u_max,exp per halving of dt between successive steps of DTS."""
+        out = []
+        for a_, b_ in zip(dts[:-1], dts[1:]):
+            out.append((eu(c, n, a_) - eu(c, n, b_)) / math.log2(a_ / b_))
+        return out
+
+    def gci_of(c):
+        return gci(umax(c, 6), umax(c, 4.5), umax(c, 3), 6.0 / 4.5, 4.5 / 3.0)
+
+    def vstop(c, n):
+        r = runs[name(c, n)]
+        return abs(float(r["series"]["v_z"][-1])) / float(r["summary"]["u_max"])
+
+    dig = {c: max(abs(p[1]) for p in exp[c]["digitized_velocity_t_s_vz_mps"]) for c in CASES}
+    worst = max(CASES, key=lambda c: abs(dig[c] / exp[c]["u_max_exp"] - 1))
+    met = [c for c in CASES if abs(eu(c, 6)) <= 0.02]
+    return dict(CASES=CASES, S=S, O=O, u=u, eu=eu, ei=ei, paper_err=paper_err, DTS=dts,
+                halving=halving, GCI=gci_of, EXP=exp, vstop=vstop, DIG=dig, WORST=worst,
+                met=met, missed=[c for c in CASES if c not in met],
+                G1263=gci(umax("E4", 12), umax("E4", 6), umax("E4", 3), 2.0, 2.0))
 
 
 def main():
@@ -396,11 +457,11 @@ def main():
                              float(r["options"]["cfl_u_inf"]), u, 100 * (u - um) / um))
         md.append("")
 
-    # --- discussion (hand-written, validation/ten_cate/discussion.md) ---
-    disc = os.path.join(os.path.dirname(os.path.abspath(__file__)), "discussion.md")
+    # --- discussion: a hand-written template whose numbers come from the runs and the data
+    # (validation/ten_cate/discussion.md.in; scripts/docs_gen.py) ---
+    disc = os.path.join(os.path.dirname(os.path.abspath(__file__)), "discussion.md.in")
     if os.path.exists(disc):
-        with open(disc) as f:
-            md.append(f.read().rstrip("\n"))
+        md.append(dg.render(disc, discussion_names(runs, exp, paper, run, umax)).rstrip("\n"))
         md.append("")
 
     # --- wall times ---
@@ -415,9 +476,16 @@ def main():
                     break
     except OSError:
         pass
-    md.append("Machine: %s, %s (%d logical CPUs, shared with other jobs: the wall times "
-              "are upper bounds), one OpenMP thread per run." % (cpu, platform.system(),
-                                                                 os.cpu_count() or 0))
+    # the machine of the runs: DOCS/provenance.txt (run_all.sh writes it on the machine of the
+    # runs; recovered for the runs of 2026-12-13), the runs' provenance.json where copied
+    prov = dg.read_kv(os.path.join(a.docs, "provenance.txt"))
+    del cpu
+    md.append("Machine: %s (shared with other jobs: the wall times are upper bounds), one OpenMP "
+              "thread per run (each run's threads in its summary). %s Regenerate this page from "
+              "the stored runs: `scripts/regenerate_docs.sh` (`validation/ten_cate/summarize.py "
+              "--docs docs/validation/ten_cate --data validation/ten_cate/data --out "
+              "docs/validation`)." % (prov.get("machine", dg.NOT_RECORDED),
+                                      dg.provenance_line(prov)))
     md.append("")
     md.append("| run | cells | steps | t_final (s) | stop | final h/d | u_max (m/s) | "
               "MG-PCG it/step | wall (s) | fluid (s) | coupling (s) | Mcell-updates/s | "
@@ -490,7 +558,7 @@ def main():
                                                             "velocity" else
                                                             "gap over diameter"))
         fig.tight_layout()
-        fig.savefig(os.path.join(a.out, fname), dpi=130)
+        fig.savefig(os.path.join(a.out, fname), dpi=130, metadata={"Software": None})
         plt.close(fig)
 
     # u_max against the step, per resolution (the time-step runs and the default runs)
@@ -514,7 +582,7 @@ def main():
         ax.legend(fontsize=8)
         ax.set_title("Time-step dependence of u_max (fractional direct forcing)")
         fig.tight_layout()
-        fig.savefig(os.path.join(a.out, "ten_cate_dt.png"), dpi=130)
+        fig.savefig(os.path.join(a.out, "ten_cate_dt.png"), dpi=130, metadata={"Software": None})
         plt.close(fig)
 
     with open(os.path.join(a.out, "ten_cate.md"), "w") as f:
