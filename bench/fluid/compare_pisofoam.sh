@@ -110,6 +110,10 @@ for key, what in (("cell_updates_per_s", "wall"), ("cpu_cell_updates_per_s", "CP
     pairs = [float(b[key]) / float(a[key])
              for a, b in zip([x for x in rows if x["code"] == "pisoFoam"],
                              [x for x in rows if x["code"] == "ibdem"])]
-    print("ratio ibdem / pisoFoam (%s time): %.2f (medians); per round %s" % (
-        what, med["ibdem"] / med["pisoFoam"], ", ".join("%.2f" % p for p in pairs)))
+    # the headline: the median of the paired (same-round) ratios; the ratio of the two medians
+    # pairs rounds that did not run side by side and is printed only for comparison
+    print("ratio ibdem / pisoFoam (%s time): median of the %d paired ratios %.2f; per round %s; "
+          "(ratio of the medians %.2f, not the headline)" % (
+              what, len(pairs), statistics.median(pairs), ", ".join("%.2f" % p for p in pairs),
+              med["ibdem"] / med["pisoFoam"]))
 PY
