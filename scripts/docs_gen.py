@@ -58,7 +58,7 @@ def rng(xs, nd=0, scale=1.0, sep="-"):
 
 
 HELPERS = dict(f=f, g=g, pct=pct, spct=spct, rng=rng, min=min, max=max, abs=abs, len=len,
-               sorted=sorted, round=round, sum=sum, int=int, float=float, str=str)
+               sorted=sorted, round=round, sum=sum, int=int, float=float, str=str, all=all, any=any)
 
 FIELD = re.compile(r"\{\{(.+?)\}\}", re.S)
 

@@ -336,42 +336,9 @@ def render(a, runs, prov):
         L.append(f"\nSpread (max - min) / mean = {100 * (max(cs) - min(cs)) / (sum(cs) / len(cs)):.2f} %"
                  f" over {len(cs)} positions.\n")
 
-    L.append("## Observations\n")
-    L.append("- Steady state of the direct forcing. The forcing sets u* <- (1 - alpha) u* + alpha "
-             "u_body on every face the sphere covers (ResolvedCoupling step 3) and, at a steady "
-             "state, the pressure increment of the projection vanishes, so u^{n+1} = u* there. "
-             "With u* = u^n + dt R (R the explicit terms and -grad p / rho) this gives, on a "
-             "face, alpha (u - u_body) = (1 - alpha) dt R: a partly covered face keeps a slip "
-             "of order dt R (1 - alpha) / alpha, which vanishes as dt -> 0. The scheme is a "
-             "penalisation whose strength alpha / dt grows as dt shrinks, so the effective body "
-             "grows towards the union of the control volumes of the partly covered faces (up to "
-             "a half cell diagonal beyond the sphere) as dt decreases: the steady drag depends on "
-             "dt (table \"Step size\": a smaller step gives a larger drag) and on where the sphere "
-             "sits on the lattice (which faces are partly covered), which may also be why it "
-             "stops falling between 6 and 8 cells per diameter at Re = 100. This is an analysis of the scheme, offered "
-             "as the likely cause; no multi-forcing iteration or surface retraction was tried "
-             "(none exists in the coupling, and either would change the method).")
-    L.append("- Refinement does not approach Brown & Lawler (tables \"Resolution trend\"): at "
-             "Re = 20 C_D rises from 4 to 8 cells per diameter (the step shrinks with h through "
-             "both the CFL and the diffusion limit), at Re = 100 it levels off about 9 % above "
-             "the correlation at 6-8 cells; the domain effect (about -2 % at these Re) does not "
-             "close that gap.")
-    L.append("- Domain: the larger box (W = 16 d, 8 d upstream, 12 d downstream) lowers C_D by "
-             "2-3 % for 5 <= Re <= 200 at 4 and 6 cells per diameter (6 % at Re = 1, 2 cells: "
-             "blockage and the inflow face 4 d upstream), and by 6.5-12 % at Re = 500-1000 "
-             "(4 cells: the long under-resolved wake meets the outflow face 8 d downstream), so "
-             "the main box is too short for Re >= 500. The 2-cell runs disagree (their factor "
-             "exceeds 1 above Re = 50): the corrected column takes the finest resolution with a "
-             "large-domain run (2 cells only at Re = 1).")
-    L.append("- ForceModel::paper (sum alpha (-grad p + mu lap u) h^3) gives 0.57-0.67 of the "
-             "forcing-model drag on the same flow: the alpha-weighted sum only takes part of "
-             "the jump of the stress across the partly covered cells (the likely reason).")
-    L.append("- Re >= 500: the set-up is exactly symmetric about the sphere on a vertex, so "
-             "without a perturbation the wake stays axisymmetric (sym runs); the main runs seed "
-             "it with a 5 % transverse noise at t = 0. At 2-6 cells per diameter the boundary "
-             "layer (thickness ~ d / sqrt(Re)) is not resolved: errors above Re ~ 200 are large "
-             "(the paper speaks of \"initial mesh refinements\" of 2, 4 and 6 cells per diameter "
-             "and used dynamic refinement at the particle interface in its §3.1.1, terminal velocity).\n")
+    # observations: hand-written, numbers from the runs (template observations.md.in)
+    L.append(dg.render(os.path.join(HERE, "observations.md.in"),
+                       dict(runs=runs, get=get, factor=factor, RES=RES)).rstrip("\n") + "\n")
 
     with open(os.path.join(a.docs, "drag_sphere.md"), "w") as f:
         f.write("\n".join(L) + "\n")
