@@ -123,9 +123,15 @@ def provenance(run_dir):
     pj = os.path.join(run_dir, "provenance.json")
     if os.path.exists(pj):
         with open(pj) as fh:
-            for k, v in json.load(fh).items():
-                if v not in (None, ""):
-                    p[k] = str(v)
+            data = json.load(fh)
+        for k, v in data.items():
+            if k != "restarts" and v not in (None, ""):
+                p[k] = str(v)
+        restarts = data.get("restarts") or []
+        if restarts:  # each continuation of the run appends its own record
+            vs = [str(r.get("version", NOT_RECORDED)) for r in restarts]
+            p["version"] += (f" (restarted {len(restarts)}x"
+                             + ("" if set(vs) == {p["version"]} else ": " + ", ".join(vs)) + ")")
         p["source"] = "provenance.json"
         return p
     src = []

@@ -479,6 +479,14 @@ def main():
     # the machine of the runs: DOCS/provenance.txt (run_all.sh writes it on the machine of the
     # runs; recovered for the runs of 2026-12-13), the runs' provenance.json where copied
     prov = dg.read_kv(os.path.join(a.docs, "provenance.txt"))
+    pjs = sorted(glob.glob(os.path.join(a.docs, "provenance_*.json")))
+    if pjs:  # the drivers' own records (copied by run_all.sh) name the program version
+        vs = set()
+        for pj in pjs:
+            with open(pj) as f:
+                vs.add(str(json.load(f).get("version", dg.NOT_RECORDED)))
+        prov["version"] = "; ".join(sorted(vs)) + " (%d of %d runs' provenance.json)" % (
+            len(pjs), len(runs))
     del cpu
     md.append("Machine: %s (shared with other jobs: the wall times are upper bounds), one OpenMP "
               "thread per run (each run's threads in its summary). %s Regenerate this page from "
