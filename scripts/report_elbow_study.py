@@ -10,7 +10,8 @@ Schnorr Filho, Lima & Franklin, Powder Technol. 395 (2022) 811-821 (§4: Table 3
 tables this script keeps of every finished run in docs/elbow-study/runs/ (case.toml,
 wall_time.txt, series.csv, exits.csv, summary.csv, settled.csv or elbow_grains_end.txt,
 provenance.json where the run wrote one; study/: the mitigation CSVs). gamma_max.py is run again
-on the stored runs (it needs only case.toml, series.csv and exits.csv); mitigation.py needs the
+on the stored runs (it needs only case.toml, series.csv and exits.csv; its CSVs go to a scratch
+folder, the stored study/ tables are left as they are); mitigation.py needs the
 particle outputs, so its stored CSVs are used; the PNGs of the run analyses and mitigation.png
 are kept as they are (they are not regenerated from the stored tables).
 
@@ -593,9 +594,10 @@ def main():
             if os.path.isfile(os.path.join(r.path, f)):
                 shutil.copyfile(os.path.join(r.path, f),
                                 os.path.join(dst, os.path.basename(f)))
-    subs = ("gamma_max",) if stored else ("gamma_max", "mitigation")
-    for sub in subs:
-        for f in glob.glob(os.path.join(scratch if stored else study, sub, "*.csv")):
+    # (a stored report writes nothing into the archive it reads: gamma_max.py's CSVs are kept
+    # as the runs' report wrote them, with their full-precision numbers)
+    for sub in (() if stored else ("gamma_max", "mitigation")):
+        for f in glob.glob(os.path.join(study, sub, "*.csv")):
             os.makedirs(os.path.join(arch, "study"), exist_ok=True)
             shutil.copyfile(f, os.path.join(arch, "study", os.path.basename(f)))
     if archived:
