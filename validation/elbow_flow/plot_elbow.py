@@ -15,11 +15,17 @@ import csv
 import math
 import os
 
+import sys
+
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
+                                "scripts"))
+import docs_gen as dg  # noqa: E402
 
 D = 0.0254  # m, pipe diameter (DESIGN §2)
 R = D / 2
@@ -219,38 +225,57 @@ def summary(docs, us):
         w = csv.DictWriter(f, fieldnames=list(out[0].keys()))
         w.writeheader()
         w.writerows(out)
-    # markdown tables for docs/validation/elbow_flow.md
-    print("| U (m/s) | Re | De | Δp inlet–outlet (Pa), mean ± std | Δp / (½ρU²) | samples |")
-    print("|---|---|---|---|---|---|")
+    # markdown tables for docs/validation/elbow_flow.md, printed and written to tables.md (a
+    # generated page with the provenance of the stored runs: provenance.txt, timing_U*.txt)
+    md = []
+
+    def out_md(line=""):
+        print(line)
+        md.append(line)
+    prov = dg.read_kv(os.path.join(docs, "provenance.txt"))
+    threads = sorted({dg.read_kv(os.path.join(docs, f"timing_U{u}.txt"), " ").get("threads", "?")
+                      for u in us})
+    out_md("# Elbow flow: the tables of the stored runs")
+    out_md()
+    out_md("Generated — do not edit by hand — by `validation/elbow_flow/plot_elbow.py --docs "
+           "docs/validation/elbow_flow` (run by `validation/elbow_flow/run_all.sh` and "
+           "`scripts/regenerate_docs.sh`) from the CSVs in docs/validation/elbow_flow/; "
+           "validation/elbow_flow.md quotes them. " + dg.provenance_line(prov)
+           + f" Threads per run (timing_U*.txt): {', '.join(threads)}.")
+    out_md()
+    out_md("| U (m/s) | Re | De | Δp inlet–outlet (Pa), mean ± std | Δp / (½ρU²) | samples |")
+    out_md("|---|---|---|---|---|---|")
     for r in out:
-        print(f"| {r['U_m_per_s']} | {r['Re']} | {r['De']} | {float(r['dp_mean_Pa']):.3f} ± "
+        out_md(f"| {r['U_m_per_s']} | {r['Re']} | {r['De']} | {float(r['dp_mean_Pa']):.3f} ± "
               f"{float(r['dp_std_Pa']):.3f} | {float(r['dp_over_half_rho_U2']):.2f} | "
               f"{r['samples']} |")
-    print()
+    out_md()
     for r in out:
-        print(f"U = {r['U_m_per_s']}: exit cell centres (a, b)/R = "
+        out_md(f"U = {r['U_m_per_s']}: exit cell centres (a, b)/R = "
               f"({r['exit_cell_upper_a_over_R']}, {r['exit_cell_upper_b_over_R']}), "
               f"({r['exit_cell_lower_a_over_R']}, {r['exit_cell_lower_b_over_R']}); largest "
               f"in-plane speed away from the wall {r['exit_dean_interior_max_over_U']} U at "
               f"({r['exit_dean_interior_max_at_a_over_R']}, "
               f"{r['exit_dean_interior_max_at_b_over_R']})")
-    print()
-    print("| station | " + " | ".join(f"U = {r['U_m_per_s']}: max u/U at r/R; min u/U"
+    out_md()
+    out_md("| station | " + " | ".join(f"U = {r['U_m_per_s']}: max u/U at r/R; min u/U"
                                        for r in out) + " |")
-    print("|---|" + "---|" * len(out))
+    out_md("|---|" + "---|" * len(out))
     for st in STATIONS:
-        print(f"| {LABELS[st]} | " + " | ".join(
+        out_md(f"| {LABELS[st]} | " + " | ".join(
             f"{r[st + '_axial_max_over_U']} at {r[st + '_axial_max_at_r_over_R']}; "
             f"{r[st + '_axial_min_over_U']}" for r in out) + " |")
-    print()
-    print("| station | " + " | ".join(f"U = {r['U_m_per_s']}: max in-plane / U at (a, b)/R; "
+    out_md()
+    out_md("| station | " + " | ".join(f"U = {r['U_m_per_s']}: max in-plane / U at (a, b)/R; "
                                        "mean / U" for r in out) + " |")
-    print("|---|" + "---|" * len(out))
+    out_md("|---|" + "---|" * len(out))
     for st in STATIONS:
-        print(f"| {LABELS[st]} | " + " | ".join(
+        out_md(f"| {LABELS[st]} | " + " | ".join(
             f"{r[st + '_dean_max_over_U']} at ({r[st + '_dean_max_at_a_over_R']}, "
             f"{r[st + '_dean_max_at_b_over_R']}); {r[st + '_dean_mean_over_U']}"
             for r in out) + " |")
+    with open(os.path.join(docs, "tables.md"), "w") as f:
+        f.write("\n".join(md).rstrip("\n") + "\n")
 
 
 def main():
