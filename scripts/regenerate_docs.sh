@@ -31,7 +31,7 @@ quiet $py validation/ten_cate/summarize.py --docs docs/validation/ten_cate \
 step "docs/validation/settling_tube.md (from validation/settling_tube/results/)"
 quiet $py validation/settling_tube/post.py --from-results --docs docs/validation \
   --data validation/settling_tube/data --results validation/settling_tube/results
-step "docs/validation/elbow_flow/summary.csv and figures (from docs/validation/elbow_flow/)"
+step "docs/validation/elbow_flow/tables.md, summary.csv and figures (from docs/validation/elbow_flow/)"
 quiet $py validation/elbow_flow/plot_elbow.py --docs docs/validation/elbow_flow
 step "docs/elbow-study/bed_resolution.md (from docs/elbow-study/bed_resolution.csv, runs/)"
 quiet $py validation/elbow_study/bed_resolution.py --stored --docs docs/elbow-study

@@ -51,4 +51,18 @@ for U in $US; do
   cp "$OUT/slice_y0.csv" "$DOCS/slice_y0_U$U.csv"
   cp "$OUT/timing.txt" "$DOCS/timing_U$U.txt"
 done
+# the provenance of these runs (plot_elbow.py prints it in tables.md; docs/dev/docs.md): this
+# machine, written only when the runs were made here; each run's provenance.json where written
+if [[ "${SKIP_RUNS:-0}" != 1 ]]; then
+  {
+    echo "version = $(git -C "$ROOT" describe --always --dirty 2>/dev/null || echo not recorded)"
+    echo "machine = $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(nproc) cores"
+    echo "threads = 1"
+    echo "dates = $(date -u +%F)"
+    echo "command = validation/elbow_flow/run_all.sh"
+  } > "$DOCS/provenance.txt"
+  for U in $US; do
+    [[ -f "$RUNS/U$U/provenance.json" ]] && cp "$RUNS/U$U/provenance.json" "$DOCS/provenance_U$U.json"
+  done
+fi
 $PY "$ROOT/validation/elbow_flow/plot_elbow.py" --docs "$DOCS" --us $US
