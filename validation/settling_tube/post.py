@@ -296,7 +296,7 @@ def fit_rz(levels, key, steady_only=False):
 
 
 # ----------------------------------------------------------------------------- report
-def discussion(sm, u_tube_corr):
+def discussion(sm, u_tube_corr, unbounded=None):
     """The findings, with the numbers of this run."""
     out = ["## Discussion\n"]
     r, res = sm.get("single"), sm.get("singles", {})
@@ -307,7 +307,7 @@ def discussion(sm, u_tube_corr):
                f"from the axis) and falls at {r['U_mean']:.3f} m/s on average, "
                f"{100 * (r['U_mean'] / 0.12 - 1):+.0f} % from the paper's 0.12 m/s and "
                f"{100 * (r['U_mean'] / u_tube_corr - 1):+.0f} % from Brown-Lawler × Di Felice "
-               "(0.122 m/s, the estimate that reproduces the paper's number).") if r["name"] != "single" else (
+               f"({u_tube_corr:.3f} m/s, the estimate that reproduces the paper's number).") if r["name"] != "single" else (
                f"**Terminal velocity.** {r['U_mean']:.3f} m/s.")
         if on and r["name"] != "single":
             txt += (f" Released exactly on the axis (x = y = 0, a corner of the cells, so "
@@ -315,7 +315,8 @@ def discussion(sm, u_tube_corr):
                     "round-off with an axisymmetric-like wake, and falls ever faster: "
                     f"{on['U_t']:.3f} m/s at {on['t_max']:.2f} s, still accelerating "
                     f"({on['acc']:+.3f} m/s²), above even the unbounded estimates "
-                    "(0.143–0.157 m/s). That symmetric state is an artefact of the set-up, not "
+                    + (f"({min(unbounded.values()):.3f}–{max(unbounded.values()):.3f} m/s)"
+                       if unbounded else "(section 1)") + ". That symmetric state is an artefact of the set-up, not "
                     "the physics: at Re_t ≈ 700–900 a free sphere's wake is unsteady and its "
                     "path oscillates.")
         bits = []
@@ -827,7 +828,7 @@ def main():
     for name, n in ns.items():
         rows.append((f"rz_n_correlation: {name}", n, "-", "", "", "Re_t = 720"))
 
-    md += discussion(summary, u_bl * wf["Di Felice 1996"])
+    md += discussion(summary, u_bl * wf["Di Felice 1996"], unbounded)
 
     # --- wall time
     md.append("## Cost\n")
