@@ -19,12 +19,13 @@ import csv
 import datetime
 import math
 import os
-import platform
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts"))
 import docs_gen as dg  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from ibdem.provenance import cpu_model, machine_with_host  # noqa: E402
 RES = [1, 5, 10, 20, 50, 100, 200, 500, 700, 1000]
 CPDS = [2, 4, 6]
 
@@ -110,16 +111,7 @@ def fmt_pct(x):
 
 
 def machine():
-    cpu = "?"
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    cpu = line.split(":", 1)[1].strip()
-                    break
-    except OSError:
-        pass
-    return f"{platform.node()}: {cpu}, {os.cpu_count()} cores, Linux {platform.release()}"
+    return machine_with_host("colon")
 
 
 def main():

@@ -29,7 +29,6 @@ import csv
 import json
 import math
 import os
-import platform
 import shutil
 import subprocess
 import sys
@@ -38,6 +37,8 @@ import time
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
                                 "scripts"))
 import docs_gen as dg  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from ibdem.provenance import cpu_model, machine_with_host  # noqa: E402
 
 import matplotlib
 
@@ -415,17 +416,7 @@ def fmt(value, digits):
 
 
 def machine():
-    cpu = "unknown CPU"
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    cpu = line.split(":", 1)[1].strip()
-                    break
-    except OSError:
-        pass
-    return f"{platform.node()} ({cpu}, {os.cpu_count()} cores, {platform.system()} " \
-           f"{platform.release()})"
+    return machine_with_host("paren", "unknown CPU")
 
 
 def main():

@@ -25,7 +25,6 @@ import glob
 import json
 import math
 import os
-import platform
 
 import sys
 
@@ -38,6 +37,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
                                 "scripts"))
 import docs_gen as dg  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from ibdem.provenance import cpu_model, machine_with_host  # noqa: E402
 
 CASES = ["E1", "E2", "E3", "E4"]
 NS = [6.0, 4.5, 3.0]  # h1 (finest), h2, h3
@@ -467,15 +468,7 @@ def main():
     # --- wall times ---
     md.append("## Runs: wall time and cost")
     md.append("")
-    cpu = "unknown CPU"
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    cpu = line.split(":", 1)[1].strip()
-                    break
-    except OSError:
-        pass
+    cpu = cpu_model("unknown CPU")
     # the machine of the runs: DOCS/provenance.txt (run_all.sh writes it on the machine of the
     # runs; recovered for the runs of 2026-12-13), the runs' provenance.json where copied
     prov = dg.read_kv(os.path.join(a.docs, "provenance.txt"))
