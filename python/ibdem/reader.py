@@ -27,7 +27,10 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ibdem.pipe import PipeGeometry
+from ibdem.progress import Progress
 from ibdem.provenance import machine  # noqa: F401  (re-exported: ir.machine())
+
+PROGRESS_MIN_FILES = 40  # frame series at least this long report their reading (stderr)
 
 _VTK_TYPES = {
     "Float64": "f8", "Float32": "f4", "Int64": "i8", "UInt64": "u8", "Int32": "i4",
@@ -274,7 +277,10 @@ class Run:
         frames = []
         entries = read_pvd(pvd) if os.path.exists(pvd) else []  # empty when output.vtk = false
         if source == "vtk" or (source == "auto" and entries):
+            bar = Progress(f"reading {os.path.basename(self.path)}/particles.pvd", len(entries),
+                           enabled=len(entries) >= PROGRESS_MIN_FILES)
             for t, p in entries:
+                bar.step()
                 _, a = read_vtk_xml(p)
                 pd = a.get("PointData", {})
                 n = len(pd.get("id", []))
@@ -291,7 +297,11 @@ class Run:
         elif source in ("auto", "dump") and os.path.isdir(dump_dir):
             files = [f for f in os.listdir(dump_dir) if _DUMP_STEP.search(f)]
             files.sort(key=lambda f: int(_DUMP_STEP.search(f).group(1)))
-            frames = [read_dump(os.path.join(dump_dir, f), self.fluid_step) for f in files]
+            bar = Progress(f"reading {os.path.basename(self.path)}/dump", len(files),
+                           enabled=len(files) >= PROGRESS_MIN_FILES)
+            for f in files:
+                bar.step()
+                frames.append(read_dump(os.path.join(dump_dir, f), self.fluid_step))
         else:
             raise Skip(f"{self.path}: no particle outputs (particles.pvd or dump/)")
         frames.sort(key=lambda fr: fr.time)
@@ -307,7 +317,11 @@ class Run:
             pvd = os.path.join(self.path, "contacts.pvd")
             self._contacts = []
             if os.path.exists(pvd):  # an empty collection when output.vtk = false
-                for t, p in read_pvd(pvd):
+                entries = read_pvd(pvd)
+                bar = Progress(f"reading {os.path.basename(self.path)}/contacts.pvd", len(entries),
+                               enabled=len(entries) >= PROGRESS_MIN_FILES)
+                for t, p in entries:
+                    bar.step()
                     self._contacts.append(self.read_contacts(p, t))
         return self._contacts
 
