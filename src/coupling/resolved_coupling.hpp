@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "core/vec3.hpp"
+#include "coupling/forcing_time.hpp"
 #include "coupling/ib/direct_forcing.hpp"
 #include "coupling/ib/solid_fraction.hpp"
 #include "fluid/fluid_solver.hpp"
@@ -52,8 +53,10 @@ struct CouplingOptions {
   bool internal_fluid = true;
   /// Relaxation time tau0 of the forcing on partially covered faces, s (ib/direct_forcing.hpp,
   /// forcing_weight): 0 = the volume-fraction forcing, whose effective sphere depends on dt;
-  /// > 0 = the same forcing made independent of dt (equal to it at dt = tau0).
-  double forcing_time = 0.0;
+  /// > 0 = the same forcing made independent of dt (equal to it at dt = tau0). The default is
+  /// the product's (kDefaultForcingTime, the paper's step), so that tests, drivers and the
+  /// program all run the forcing users run unless they ask for the plain form.
+  double forcing_time = kDefaultForcingTime;
   SolidFractionOptions fractions;
 };
 

@@ -51,7 +51,6 @@ struct Options {
   double offset_y = 0.0;
   double offset_z = 0.0;
   std::string model = "forcing";  // forcing | paper
-  double forcing_time = 0.0;      // s, tau0 of the forcing (coupling/ib/direct_forcing.hpp)
   double cfl = 0.5;               // Courant number (sum over components) of the adaptive step
   double diffusion = 0.08;        // nu dt / h^2 bound (AB2: < 1/12)
   double t_end = 60.0;            // d/U
@@ -61,6 +60,8 @@ struct Options {
   double avg = 3.0;               // d/U, averaging window of the reported C_D
   double max_wall = 1e9;          // s, stop (and report) after this wall time
   double poisson_tol = 1e-8;
+  // s, tau0 of the forcing (coupling/ib/direct_forcing.hpp): the product's default
+  double forcing_time = coupling::CouplingOptions{}.forcing_time;
   double noise = 0.0;  // initial transverse velocity noise, fraction of U (breaks the symmetry)
   int every = 10;      // series output every n steps
   std::string out = "drag_out";
@@ -74,7 +75,7 @@ Options parse(int argc, char** argv) {
       "            [--offset_x h] [--offset_y h] [--offset_z h] [--model forcing|paper]\n"
       "            [--cfl c] [--diffusion nu dt/h2] [--t_end d/U] [--t_min d/U]\n"
       "            [--window d/U] [--tol r] [--avg d/U] [--max_wall s] [--poisson_tol r]\n"
-      "            [--noise fraction of U] [--forcing_time tau0_s]\n"
+      "            [--noise fraction of U] [--forcing_time tau0_s (default 1e-3; 0: plain form)]\n"
       "            [--every n] [--out dir]\n");
   auto num = [&](const char* key, auto& v) { args.take(key, v); };
   auto text = [&](const char* key, auto& v) { args.take(key, v); };

@@ -85,8 +85,9 @@ struct Options {
   long max_steps = -1;             // < 0: no limit
   double tol = 1e-8;               // Poisson relative residual
   std::string force_model = "forcing";
-  double forcing_time = 0.0;  // s, tau0 of the forcing (coupling/ib/direct_forcing.hpp)
-  int print_every = 200;      // steps between console lines
+  // s, tau0 of the forcing (coupling/ib/direct_forcing.hpp): the product's default
+  double forcing_time = coupling::CouplingOptions{}.forcing_time;
+  int print_every = 200;  // steps between console lines
   std::string out = "ten_cate_out";
 };
 
@@ -97,7 +98,8 @@ Options parse(int argc, char** argv) {
       "ten_cate [--case E1|E2|E3|E4] [--cells_per_diameter N] [--out dir]\n"
       "         [--dt s (0: auto)] [--dt_max s] [--cfl c] [--diffusion_number r]\n"
       "         [--dem_dt s] [--t_end s] [--stop_gap gap/d] [--max_steps n] [--tol r]\n"
-      "         [--force_model forcing|paper] [--forcing_time tau0_s] [--print_every n]\n");
+      "         [--force_model forcing|paper] [--print_every n]\n"
+      "         [--forcing_time tau0_s (default 1e-3; 0: plain form)]\n");
   auto integer = [&](const char* key, auto& v) { args.take(key, v); };
   auto num = [&](const char* key, auto& v) { args.take(key, v); };
   auto text = [&](const char* key, auto& v) { args.take(key, v); };
@@ -229,8 +231,9 @@ int main(int argc, char** argv) try {
         << "\nrho_f " << cs.rho_f << "\nmu_f " << cs.mu_f << "\nrho_s " << kRhoS << "\nd " << kD
         << "\nu_inf " << cs.u_inf << "\ndt " << dt << "\ncfl_u_inf " << cs.u_inf * dt / h
         << "\ndiffusion_number " << nu * dt / (h * h) << "\ndem_substeps " << substeps << "\nt_end "
-        << t_end << "\nstop_gap " << o.stop_gap << "\nforce_model " << o.force_model << "\ntol "
-        << o.tol << "\nthreads " << threads << "\n";
+        << t_end << "\nstop_gap " << o.stop_gap << "\nforce_model " << o.force_model
+        << "\nforcing_time " << o.forcing_time << "\ntol " << o.tol << "\nthreads " << threads
+        << "\n";
   }
   std::ofstream series(out / "series.csv");
   series.precision(9);

@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "coupling/forcing_time.hpp"
 #include "dem/dem_config.hpp"
 #include "geometry/pipe_path.hpp"
 
@@ -64,8 +65,9 @@ enum class ForceModel {
 struct CouplingConfig {
   CouplingMode mode = CouplingMode::none;
   ForceModel force_model = ForceModel::forcing;
-  bool internal_fluid = true;    // forcing model: include the internal-fluid term (Kempe 2012)
-  double forcing_time = 1.0e-3;  // s: relaxation time tau0 of the forcing (0: plain form)
+  bool internal_fluid = true;  // forcing model: include the internal-fluid term (Kempe 2012)
+  // s: relaxation time tau0 of the forcing (0: plain form); the coupling owns the default
+  double forcing_time = coupling::kDefaultForcingTime;
 };
 
 /// [grid]: the uniform Cartesian fluid grid.
