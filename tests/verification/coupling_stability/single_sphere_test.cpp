@@ -15,6 +15,10 @@
 //    acceleration of a sphere without added mass, (rho_s - rho_f)/rho_s g, and at least at that
 //    with added mass 1/2 of the displaced fluid, (rho_s - rho_f)/(rho_s + rho_f/2) g, times 0.5
 //    (the drag of the first 10 ms and the box walls slow it further; the bound is loose).
+// Would catch: a coupling that is unstable at low density ratios (the internal-fluid term taken
+// from the rigid body rather than from the fluid, or with the wrong sign), a net weight that is not
+// exactly zero at rho_s = rho_f (mass and buoyancy from different volumes), and a hydrodynamic
+// force of the wrong sign or far too large (the acceleration bounds).
 #include <gtest/gtest.h>
 
 #include <cmath>

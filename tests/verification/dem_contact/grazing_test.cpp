@@ -7,6 +7,9 @@
 // the rigid-body value; measured 114.2 rad/s at dt = 2e-5 (DESIGN quotes 113, see
 // docs/theory/contact.md). The strict cap never exceeds mu x the repulsive normal impulse
 // (asserted to round-off over several dt and angles). Convention tests: exact kernel identities.
+// Would catch: a change of the LIGGGHTS cap's conventions (|Fn| in the attractive tail, the dashpot
+// added after the Coulomb test), a strict cap that lets |Ft| exceed mu Fn, and a tangential force
+// or torque lever of the wrong sign or size (the spin after the impact).
 #include <gtest/gtest.h>
 
 #include <cmath>

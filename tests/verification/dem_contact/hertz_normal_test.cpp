@@ -1,9 +1,18 @@
 // Chung & Ooi (2011) tests 1 and 2: elastic normal impacts, and the contact-time helpers.
 // Oracle: Hertz theory (Johnson 1985; formulas in contact_times.hpp), evaluated here from the
 // material data, and the numbers quoted by Chung & Ooi 2011 (their analytic values, 4 digits).
-// Tolerances: the project's 1 % on F_max, delta_max, t_c with dt = t_c/50 (literature §5.3);
-// the quoted 4-digit numbers are compared with our analytic values to 0.3 % (rounding plus the
-// paper's constants). The Rayleigh time is checked against the root of the Rayleigh equation
+// Tolerances: 0.1 % on the integrated F_max, delta_max, t_c against Hertz theory, with dt =
+// t_c/50. Argument (independent of what the code gave): the two-body integrator is velocity
+// Verlet, second order, so its error on these three is of order (dt/t_c)^2 = 4e-4; the sampled
+// maximum of a half-period pulse lies within (pi dt/(2 t_c))^2/2 = 5e-4 of the true one; so 0.1 %
+// bounds the discretisation (measured: at most 0.03 %, printed), while a stiffness error
+// k -> (1 + e) k moves F_max by (1 + e)^(2/5) and delta_max, t_c by (1 + e)^(-2/5) (Hertz
+// scaling), 0.8 % for e = 2 %: any stiffness error above 0.25 % fails. (The project's old 1 %
+// let a +2 % stiffness error pass.) The quoted 4-digit numbers are compared with our analytic
+// values to 0.3 % (rounding plus the paper's constants).
+// Would catch: a wrong normal stiffness (the 4/3 E* sqrt(R* dn) law, E* from combine()), a
+// wrong exponent of the overlap, a normal damping where e = 1 asks for none, a wrong effective
+// radius or mass, and an integrator below second order. The Rayleigh time is checked against the root of the Rayleigh equation
 // solved here (the 0.1631 nu + 0.8766 fit is within 0.2 % for nu = 0.2-0.41; tolerance 0.5 %),
 // and against DESIGN §1's 9.9e-5 s (2 digits).
 #include <gtest/gtest.h>
@@ -66,9 +75,9 @@ TEST(HertzNormal, ChungOoiTests1And2MatchHertzTheory) {
     ASSERT_TRUE(rec.separated);
     std::printf("C&O1-2 %s F_max=%.5g (%.5g) N delta_max=%.5g (%.5g) m t_c=%.5g (%.5g) s\n",
                 nc.name, rec.fn_max, f_max, rec.delta_max, d_max, rec.t_contact, t_c);
-    EXPECT_NEAR(rec.fn_max / f_max, 1.0, 0.01);
-    EXPECT_NEAR(rec.delta_max / d_max, 1.0, 0.01);
-    EXPECT_NEAR(rec.t_contact / t_c, 1.0, 0.01);
+    EXPECT_NEAR(rec.fn_max / f_max, 1.0, 1e-3);  // 0.1 %: see the header
+    EXPECT_NEAR(rec.delta_max / d_max, 1.0, 1e-3);
+    EXPECT_NEAR(rec.t_contact / t_c, 1.0, 1e-3);
     // e = 1: the kinetic energy comes back (velocity Verlet, dt = t_c/50: error O(dt^2)).
     EXPECT_NEAR(a.v.z / nc.speed, 1.0, 1e-3);
   }
@@ -135,7 +144,7 @@ TEST(ContactTimes, HertzContactTimeMatchesIntegrationForPaperGrains) {
   const ImpactRecord rec = sim.collide(a, b);
   ASSERT_TRUE(rec.separated);
   std::printf("paper grains 0.1 m/s: t_c=%.4g s (integrated %.4g)\n", t_c, rec.t_contact);
-  EXPECT_NEAR(rec.t_contact / t_c, 1.0, 0.01);
+  EXPECT_NEAR(rec.t_contact / t_c, 1.0, 1e-3);  // as in Chung & Ooi 1-2 (header): dt = t_c/50
   // The case-file rule dt <= t_c/5 at the fastest impact: the paper's 2e-5 s passes at 1 m/s.
   EXPECT_LT(2e-5, hertz_contact_time(c.e_star, 1.5e-3, 0.5 * a.mass, 1.0) / 5.0);
 }

@@ -14,6 +14,9 @@
 // the LIGGGHTS excess is asserted (J_t > 1.05 mu J_n) so that a change of law shows up.
 // Sign convention: a sphere moving along +x above a plane z = 0 rolls with w_y = +v_x/R; the
 // friction spins it towards rolling, so w_y' > 0 here where Chung & Ooi plot w' < 0.
+// Would catch: a Coulomb limit other than mu Fn (J_t = mu J_n in gross sliding, 2 %), a wrong
+// torque lever or moment of inertia (the spin change 2.5 mu (1 + e) v_n), a tangential force of the
+// wrong sign, and a change of the LIGGGHTS cap's excess impulse.
 #include <gtest/gtest.h>
 
 #include <cmath>

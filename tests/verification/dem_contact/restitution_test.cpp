@@ -5,6 +5,9 @@
 // same law, literature §5.2); the damped contact at e = 0.5 lasts 1.09 x the elastic Hertz time
 // (same source, 3 digits). Tolerances: 0.01 on e (project rule, literature §5.3); 0.01 on the
 // time ratio (its quoted rounding 0.005 plus the dt = t_c/50 discretisation).
+// Would catch: a wrong normal damping (coefficient, sign, the beta(e) relation or the sqrt(Sn m*)
+// scaling: e must come back at every speed), and a limitForce clip applied where it is off or
+// missing where it is on.
 #include <gtest/gtest.h>
 
 #include <cmath>

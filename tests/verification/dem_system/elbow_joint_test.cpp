@@ -8,6 +8,8 @@
 // Ft to ~0 for tens of steps (the spring reloads over a fraction of its ~1e-3 s period), which
 // breaks both bounds; the smooth change of the wall normal (< 0.2 degree per 0.1 mm here) moves
 // Ft by far less than 1% per step.
+// Would catch: a wall spring that is lost, reset or wrongly rotated where the nearest wall segment
+// changes (straight to bend), and a wall tangential force off the rolling value 2/7 F_drive.
 #include <gtest/gtest.h>
 
 #include <cmath>

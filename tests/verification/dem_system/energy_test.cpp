@@ -9,6 +9,9 @@
 // order). dt = 4 us resolves the Hertz contact time t_c ~ 3.4e-4 s at these speeds with ~85
 // steps, giving ~4e-5; a first-order integrator or an inconsistent force/torque pairing drifts
 // far past 1e-4 within a few collisions.
+// Would catch: an integrator below second order, an elastic force that is not the gradient of the
+// Hertz energy (exponent or constant), a pair or wall force not applied equal and opposite, and any
+// spurious dissipation or source of energy.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -11,6 +11,9 @@
 //    g' = g (1 - rho_f/rho_s) (buoyancy). Tolerance 1% (the brief's figure): the elastic
 //    tangential spring adds a micro-slip transient of a few 1e-4 s that the least-squares fit
 //    over 0.2 s averages out to well below that.
+// Would catch: a wrong buoyancy or gravity, a wrong pipe-wall normal or overlap (rest), a
+// tangential spring that cannot hold rolling (5/7 g' sin(theta)), a Coulomb limit other than mu Fn
+// while sliding, and a wrong moment of inertia or contact lever (the spin-up).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -12,6 +12,9 @@
 // docs/theory/fluid.md). A second case puts the pipe along the diagonal of the box (the wall
 // oblique to the grid, as in the elbow's bend) and requires the same 1% already at D/h = 12.7
 // (a staircase wall gives 12% there).
+// Would catch: a staircase (first-order) or mis-weighted (Shortley-Weller) no-slip wall, a wrong
+// viscous term or body force (Q and U_c to 1 %), and wrong face masks for a pipe oblique to the
+// grid.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -11,6 +11,9 @@
 // is in [1.8, 2.2] (AB2 + pressure-increment projection: 2); (3) each orientation of the vortex
 // plane (xy, yz, zx) is run once, so all three velocity components and strides are exercised.
 // The error levels themselves are not checked against golden numbers, only the orders.
+// Would catch: a loss of second order in space (a wrong stencil, a wrong stride on one axis) or in
+// time (the AB2 coefficients, a pressure that is not updated incrementally), and an advection term
+// of the wrong sign or form.
 #include <gtest/gtest.h>
 
 #include <cmath>
