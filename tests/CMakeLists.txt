@@ -59,3 +59,16 @@ if(TARGET ibdem)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/analysis/analysis_runs.sh $<TARGET_FILE:ibdem> ${CMAKE_SOURCE_DIR})
   set_tests_properties(Analysis.ScriptsReadRunFolders PROPERTIES LABELS regression TIMEOUT 300)
 endif()
+
+# The Python package (python/ibdem, docs/python.md) with Debian's python3: its unit tests
+# (seconds; no program needed), the run report in headless Chromium and the ParaView state in
+# pvpython (each skipped, exit 77, where chromium or pvpython is not installed).
+set(IBDEM_PY_ENV "PYTHONPATH=${CMAKE_SOURCE_DIR}/python;MPLBACKEND=Agg;IBDEM_PROGRESS=0")
+add_test(NAME Python.PackageUnitTests
+         COMMAND /usr/bin/python3 -m unittest discover -s ${CMAKE_SOURCE_DIR}/python/ibdem/tests
+                 -t ${CMAKE_SOURCE_DIR}/python)
+add_test(NAME Python.ReportInBrowser COMMAND /usr/bin/python3 -m ibdem.tests.browser_test)
+add_test(NAME Python.ParaViewState COMMAND /usr/bin/python3 -m ibdem.tests.paraview_test)
+set_tests_properties(Python.PackageUnitTests Python.ReportInBrowser Python.ParaViewState PROPERTIES
+                     LABELS unit TIMEOUT 300 SKIP_RETURN_CODE 77 ENVIRONMENT "${IBDEM_PY_ENV}"
+                     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/python)

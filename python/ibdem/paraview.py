@@ -51,11 +51,10 @@ if os.path.exists(_p("particles.pvd")):
     d.SetScalarBarVisibility(view, True)
     IBDEM["grains"] = grains
 if os.path.exists(_p("contacts.pvd")):
-    contacts = PVDReader(registrationName="contacts", FileName=_p("contacts.pvd"))
+    contacts = PVDReader(registrationName="force network", FileName=_p("contacts.pvd"))
     d = Show(contacts, view)
     ColorBy(d, ("CELLS", "normal_force"))
     d.LineWidth = 2.0
-    Hide(contacts, view)  # tick the eye in the Pipeline Browser to see the force network
     IBDEM["contacts"] = contacts
 if os.path.exists(_p("fluid_y0.pvd")):
     plane = PVDReader(registrationName="fluid y = 0", FileName=_p("fluid_y0.pvd"))
@@ -77,8 +76,10 @@ if os.path.exists(_p("analysis/wear.vtp")):
     ColorBy(d, ("CELLS", "relative_wear"))
     d.Opacity = 0.35
     IBDEM["wear"] = wall
-scene = GetAnimationScene()
-scene.UpdateAnimationUsingDataTimeSteps()
+# the time controls on the outputs; this renders, so not without a display (pvpython on a
+# headless machine builds the pipeline only)
+if os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"):
+    GetAnimationScene().UpdateAnimationUsingDataTimeSteps()
 view.CameraPosition = [0.05, -0.45, 0.08]
 view.CameraFocalPoint = [0.06, 0.0, 0.06]
 view.CameraViewUp = [0.0, 0.0, 1.0]
