@@ -123,6 +123,20 @@ def nstr(n):
     return ("%g" % n)
 
 
+def forcing_times(runs):
+    """The forcing relaxation times of the runs, in words (older runs did not record it)."""
+    rec = sorted({r["options"]["forcing_time"] for r in runs.values()
+                  if "forcing_time" in r["options"]})
+    old = [k for k, r in runs.items() if "forcing_time" not in r["options"]]
+    txt = ", ".join("%s s" % t for t in rec) + " (%d runs)" % (len(runs) - len(old))
+    if old:
+        dts = sorted({r["options"]["dt"] for k, r in runs.items() if k in old})
+        txt += ("; not recorded by the %d older runs (dt = %s s), made with the plain form "
+                "(forcing_time = 0), which at dt = 1 ms is the same forcing as tau0 = 1 ms"
+                % (len(old), ", ".join(dts)))
+    return txt
+
+
 def discussion_names(runs, exp, paper, run, umax):
     """The names the discussion template (discussion.md.in) may use."""
     def name(c, n, dt=None):
@@ -229,7 +243,9 @@ def main():
     md.append("- Coupling: direct forcing with the sphere's volume fractions, the force as the "
               "forcing reaction plus the rate of change of the internal fluid momentum "
               "(Kempe & Froehlich 2012), `coupling::ForceModel::forcing`; gravity and buoyancy "
-              "in the DEM.")
+              "in the DEM. Forcing relaxation time tau0 (`coupling.forcing_time`, the driver's "
+              "`--forcing_time`; equal to the plain volume-fraction forcing at dt = tau0): %s."
+              % forcing_times(runs))
     dts = sorted({(r["options"]["case"], r["options"]["cells_per_diameter"], r["options"]["dt"],
                    r["options"]["cfl_u_inf"], r["options"]["diffusion_number"],
                    r["options"]["dem_substeps"]) for n_, r in runs.items() if "_dt" not in n_})
@@ -581,7 +597,7 @@ def main():
         ax.set_ylabel("u_max error vs measured u_max (%)")
         ax.grid(alpha=0.3, which="both")
         ax.legend(fontsize=8)
-        ax.set_title("Time-step dependence of u_max (fractional direct forcing)")
+        ax.set_title("u_max against the time step (forcing_time = 1 ms)")
         fig.tight_layout()
         fig.savefig(os.path.join(a.out, "ten_cate_dt.png"), dpi=130, metadata={"Software": None})
         plt.close(fig)
