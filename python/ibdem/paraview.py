@@ -86,6 +86,33 @@ view.CameraViewUp = [0.0, 0.0, 1.0]
 '''
 
 
+PRIVATE_PVPYTHON = "/opt/ibdem-pvpython/usr/bin/pvpython"
+PRIVATE_SITE = "/opt/ibdem-pvpython/usr/lib/python3/dist-packages"
+
+
+def find_pvpython(pvpython=None):
+    """(pvpython, site): the program and, for the private copy that scripts/install-deps.sh
+    unpacks into /opt/ibdem-pvpython (Debian's python3-paraview conflicts with python3-vtk9,
+    which the VTK reader tests need, so it is unpacked, not installed), the folder of its Python
+    modules, which must come first on sys.path (prelude()); site is None for an installed
+    pvpython. (None, None) when there is none. IBDEM_PVPYTHON overrides."""
+    for cand in (pvpython, os.environ.get("IBDEM_PVPYTHON"), shutil.which("pvpython")):
+        if cand and os.path.exists(cand):
+            return cand, (PRIVATE_SITE if os.path.realpath(cand).startswith("/opt/ibdem-pvpython")
+                          else None)
+    if os.path.exists(PRIVATE_PVPYTHON):
+        return PRIVATE_PVPYTHON, PRIVATE_SITE
+    return None, None
+
+
+def prelude(site):
+    """Python lines that put a private ParaView's modules first on sys.path (see find_pvpython)."""
+    if not site:
+        return ""
+    return (f"import sys\nsys.path[:] = [{site!r}] + [p for p in sys.path if p not in "
+            f"({site!r}, '//lib/python3/dist-packages')]\n")
+
+
 def write(run_dir, pvsm=False, pvpython=None):
     """Write RUN/open_in_paraview.py (and the .pvsm with pvsm=True); returns the paths."""
     run_dir = os.path.abspath(run_dir)
@@ -95,11 +122,11 @@ def write(run_dir, pvsm=False, pvpython=None):
     os.replace(path + ".tmp", path)
     out = [path]
     if pvsm:
-        exe = pvpython or shutil.which("pvpython")
+        exe, site = find_pvpython(pvpython)
         if not exe:
             raise FileNotFoundError("pvpython not found (apt-get install paraview python3-paraview)")
         target = os.path.join(run_dir, "open_in_paraview.pvsm")
-        code = (f"exec(open({path!r}).read(), {{'__file__': {path!r}}})\n"
+        code = prelude(site) + (f"exec(open({path!r}).read(), {{'__file__': {path!r}}})\n"
                 f"from paraview.simple import SaveState\nSaveState({target!r})\n")
         with tempfile.TemporaryDirectory() as tmp:
             script = os.path.join(tmp, "save_state.py")

@@ -3,7 +3,8 @@ fixture.py gets its state (python3 -m ibdem paraview-state --pvsm); pvpython run
 state and must find the grains (6 points at the last time, as the reader), the contacts (the source "force network", 7
 line cells), the y = 0 plane (its cells as the reader's image) and the sphere glyphs; then it
 loads the written .pvsm with LoadState and must find the same sources. Exit 77 (ctest
-SKIP_RETURN_CODE) without pvpython (apt-get install paraview python3-paraview).
+SKIP_RETURN_CODE) without pvpython (apt-get install paraview python3-paraview, or the private
+copy of scripts/install-deps.sh: ibdem.paraview.find_pvpython).
 
     /usr/bin/python3 -m ibdem.tests.paraview_test
 """
@@ -37,7 +38,7 @@ for (name, _), src in sorted(GetSources().items()):
 
 
 def main():
-    pv = shutil.which("pvpython")
+    pv, site = paraview.find_pvpython()
     if not pv:
         print("SKIP: no pvpython (apt-get install paraview python3-paraview)")
         return SKIP
@@ -55,7 +56,7 @@ def main():
                 "grain spheres": (None, None)}
         script = os.path.join(tmp, "check.py")
         with open(script, "w") as f:
-            f.write(CHECK)
+            f.write(paraview.prelude(site) + CHECK)
         failures = []
         for mode, path in (("py", py), ("pvsm", pvsm)):
             p = subprocess.run([pv, script, mode, path], capture_output=True, text=True,
