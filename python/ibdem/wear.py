@@ -181,7 +181,8 @@ def write_vtp(path, mesh, sums, duration):
 
 def plot(path, mesh, sums, margin=None):
     """The wall unrolled over the bend (s from the bend's start - margin to its end + margin,
-    default 1 D; theta 0-360 deg): shear work and impact energy per area."""
+    default 1 D; theta from -180 to 180 deg, 0 the outer wall of the bend, the bottom of the
+    horizontal leg): shear work and impact energy per area."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -196,13 +197,16 @@ def plot(path, mesh, sums, margin=None):
     for a, key, label in ((ax[0], "shear", "shear work (J/m²)"),
                           (ax[1], "impact", "impact energy (J/m²)")):
         v = (sums[key] / mesh.area)[idx]
-        m = a.pcolormesh(sE / pipe.diameter, np.degrees(mesh.th_edges), v.T, shading="flat",
-                         cmap="inferno")
+        half = mesh.n_theta // 2  # theta from -180 to 180 deg: the outer wall in the middle
+        v = np.roll(v, half, axis=1)
+        th = np.degrees(mesh.th_edges) - np.degrees(mesh.th_edges[half])
+        m = a.pcolormesh(sE / pipe.diameter, th, v.T, shading="flat", cmap="inferno")
         fig.colorbar(m, ax=a, label=label)
         for sb in br:
             a.axvline(sb / pipe.diameter, color="c", lw=0.8, ls="--")
         a.set_xlabel("s / D (centreline; dashed: the bend)")
-        a.set_ylabel("θ (deg; 0 outer wall, 180 inner)")
+        a.set_ylabel("θ (deg; 0 outer wall, ±180 inner)")
+        a.set_yticks(range(-180, 181, 60))
     fig.tight_layout()
     fig.savefig(path, dpi=110, metadata={"Software": None})
     plt.close(fig)
