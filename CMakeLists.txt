@@ -34,12 +34,8 @@ if(IBDEM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-set(IBDEM_VERSION_STRING "${PROJECT_VERSION}")
-execute_process(COMMAND git describe --always --dirty WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE IBDEM_GIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(IBDEM_GIT)
-  set(IBDEM_VERSION_STRING "${PROJECT_VERSION}+${IBDEM_GIT}")
-endif()
+# The version string (ibdem::version(), core/version.hpp) is written at build time by
+# cmake/write_version.cmake.
 
 include(cmake/IbdemModule.cmake)
 add_subdirectory(src)

@@ -42,6 +42,12 @@ if(TARGET ibdem)
   add_test(NAME Cli.BadInputStopsCleanlyAndLosesNothing
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/cli/cli_errors.sh $<TARGET_FILE:ibdem> ${CMAKE_SOURCE_DIR})
   set_tests_properties(Cli.BadInputStopsCleanlyAndLosesNothing PROPERTIES LABELS regression TIMEOUT 300)
+  add_test(NAME Cli.HostileInputsAndFaultsAreSurvived
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/cli/hardening.sh $<TARGET_FILE:ibdem> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(Cli.HostileInputsAndFaultsAreSurvived PROPERTIES LABELS regression TIMEOUT 300)
+  add_test(NAME Cli.EveryShippedCasePassesCheck
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/cli/check_all_cases.sh $<TARGET_FILE:ibdem> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(Cli.EveryShippedCasePassesCheck PROPERTIES LABELS regression TIMEOUT 300)
   add_test(NAME Restart.KilledFluidRunRestartsBitIdentical
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/restart/fluid_kill_and_restart.sh $<TARGET_FILE:ibdem>)
   set_tests_properties(Restart.KilledFluidRunRestartsBitIdentical PROPERTIES LABELS regression TIMEOUT 300)

@@ -7,6 +7,7 @@
 #include <ostream>
 #include <string>
 
+#include "app/preflight.hpp"
 #include "core/constants.hpp"
 #include "fluid/pipe_grid.hpp"
 #include "geometry/pipe_path.hpp"
@@ -15,27 +16,6 @@
 
 namespace ibdem::app {
 namespace {
-
-// Estimates, stated so that the user can scale them (replace by bench/ measurements).
-constexpr double kBytesPerFluidCell = 200.0;       // ~25 doubles: u, v, w, their predictors and
-                                                   // forcing (9), p and 4 Poisson work arrays,
-                                                   // solid fraction, masks; multigrid levels (+1/7)
-constexpr double kBytesPerBoxCell = 1.0;           // the fluid/solid mask over the whole box
-constexpr double kBytesPerSolverBoxEntry = 250.0;  // FluidSolver as built: ~23 double arrays over
-                                                   // the whole box, ghosts included (u, N, N_old,
-                                                   // forcing: 12; p, phi, rhs, solid fraction;
-                                                   // 4 CG vectors; multigrid x, b, r over all
-                                                   // levels), its masks, and the copy of 8 of
-                                                   // them a checkpoint makes (peak; 233 MB
-                                                   // measured for cases/elbow_fluid.toml)
-constexpr double kBytesPerAveragedCell = 40.0;     // time averages: u (3), p, fluid fraction
-constexpr double kBytesPerGrain = 600.0;           // state (position, velocity, spin, orientation,
-                                                   // force, torque: ~20 doubles) + ~10 contact
-                                                   // histories of 32 B + neighbour-list entries
-constexpr double kSecondsPerCellUpdate = 5e-7;     // one fluid step of one fluid cell, Poisson
-                                                // solve included, on the 2-core reference machine
-constexpr double kSecondsPerParticleStep = 1e-6;  // one DEM step of one grain (contacts,
-                                                  // neighbour lists, integration)
 
 std::string g(double v) {
   char buf[32];
@@ -72,7 +52,10 @@ std::string human_seconds(double s) {
 }  // namespace
 
 int check_command(const io::Case& c, std::ostream& out) {
-  io::validate(c);
+  // The same checks `ibdem run` makes before it creates anything (app/preflight.hpp).
+  const PreflightReport pre = preflight(c);
+  const Estimate& est = pre.estimate;
+  using R = EstimateRates;
   const geometry::PipePath pipe(c.pipe);
 
   out << "Case \"" << c.title << "\": valid.\n\n";
@@ -157,23 +140,18 @@ int check_command(const io::Case& c, std::ostream& out) {
   const double nx = std::ceil(ext.x / h), ny = std::ceil(ext.y / h), nz = std::ceil(ext.z / h);
   const double box_cells = nx * ny * nz;
   const double length = pipe.length();
-  double fluid_cells = kPi / 4.0 * big_d * big_d * length / (h * h * h);
+  double fluid_cells = est.fluid_cells;
   row(out, "box cells", g(nx) + " x " + g(ny) + " x " + g(nz) + " = " + g(box_cells));
   row(out, "fluid cells (pipe volume / h^3)", g(fluid_cells),
       std::string("(") + g(100.0 * fluid_cells / box_cells) + " % of the box)");
   row(out, "centreline length", g(length) + " m");
   double solver_box_cells = box_cells;
-  double solver_memory = -1.0;
   if (io::solves_fluid(c)) {
     // The solver's own grid and mask (fluid/pipe_grid.hpp): what `ibdem run` builds.
     const fluid::PipeGrid pg = fluid::make_pipe_grid(pipe, h);
     const grid::FluidMask mask(pg.grid, fluid::pipe_level_set(pipe));
     const auto& n = pg.grid.n();
     solver_box_cells = static_cast<double>(pg.grid.layout().cell_count());
-    solver_memory = kBytesPerSolverBoxEntry * static_cast<double>(pg.grid.layout().size) +
-                    (std::isfinite(c.output.average_start)
-                         ? kBytesPerAveragedCell * static_cast<double>(mask.fluid_cell_count())
-                         : 0.0);
     fluid_cells = static_cast<double>(mask.fluid_cell_count());
     const double cfl2 = 2.0 * u * dt / h;
     if (c.coupling.mode == io::CouplingMode::fluid)
@@ -197,41 +175,31 @@ int check_command(const io::Case& c, std::ostream& out) {
     row(out, "inlet area pi D^2 / 4", g(pg.inlet_area) + " m2");
   }
 
-  // Grains in the pipe: Gamma times the residence time L/U, within the insertion window.
-  const auto& ins = c.insertion;
-  const double residence = length / u;
-  const double window = std::max(0.0, std::min(ins.end_time, c.time.end) - ins.start_time);
-  const double grains =
-      c.coupling.mode == io::CouplingMode::fluid ? 0.0 : ins.rate * std::min(residence, window);
-  out << "\nGrains, memory and run time (estimates):\n";
-  row(out, "residence time L / U", g(residence) + " s");
-  row(out, "grains in the pipe ~ Gamma min(L/U, window)", g(grains),
-      "(Gamma = " + g(ins.rate) + " /s)");
-  const bool fluid_solved = c.coupling.mode != io::CouplingMode::none;
-  const double mem_fluid = solver_memory >= 0.0
-                               ? solver_memory
-                               : fluid_cells * kBytesPerFluidCell + box_cells * kBytesPerBoxCell;
-  const double mem_grains = grains * kBytesPerGrain;
-  row(out, "memory, fluid", human_bytes(mem_fluid),
-      solver_memory >= 0.0 ? std::string("(") + g(kBytesPerSolverBoxEntry) +
-                                 " B per box cell, ghosts included; + averages)"
-                           : std::string("(") + g(kBytesPerFluidCell) + " B per fluid cell + " +
-                                 g(kBytesPerBoxCell) + " B per box cell)");
-  row(out, "memory, grains", human_bytes(mem_grains),
-      std::string("(") + g(kBytesPerGrain) + " B per grain)");
-  row(out, "memory, total", human_bytes((fluid_solved ? mem_fluid : 0.0) + mem_grains),
-      fluid_solved ? "" : "(grains only: the fluid is not solved)");
-  const double fluid_steps = std::ceil(c.time.end / dt);
-  const double dem_steps = fluid_steps * c.time.dem_substeps;
-  const double t_fluid = fluid_cells * fluid_steps * kSecondsPerCellUpdate;
-  const double t_dem = grains * dem_steps * kSecondsPerParticleStep;
-  row(out, "fluid steps, DEM steps", g(fluid_steps) + ", " + g(dem_steps));
-  row(out, "run time, fluid", human_seconds(t_fluid),
-      std::string("(") + g(kSecondsPerCellUpdate) + " s per cell-update)");
-  row(out, "run time, DEM", human_seconds(t_dem),
-      std::string("(") + g(kSecondsPerParticleStep) + " s per particle-step, full pipe)");
-  row(out, "run time, total", human_seconds((fluid_solved ? t_fluid : 0.0) + t_dem),
-      fluid_solved ? "" : "(DEM only)");
+  out << "\nGrains, memory and run time (estimates, app/preflight.hpp):\n";
+  row(out, "residence time L / U", g(length / u) + " s");
+  row(out, "grains in the pipe ~ Gamma min(L/U, window)", g(est.grains),
+      "(Gamma = " + g(c.insertion.rate) + " /s)");
+  const bool fluid_solved = io::solves_fluid(c);
+  row(out, "memory, fluid", fluid_solved ? human_bytes(est.memory_fluid) : "-",
+      fluid_solved ? std::string("(") + g(R::bytes_per_solver_entry) +
+                         " B per box cell, ghosts included; + averages)"
+                   : std::string("(the fluid is not solved)"));
+  row(out, "memory, grains", human_bytes(est.memory_grains),
+      std::string("(") + g(R::bytes_per_grain) + " B per grain)");
+  row(out, "memory, total", human_bytes(est.memory_total()));
+  row(out, "memory available",
+      std::isfinite(pre.memory.bytes) ? human_bytes(pre.memory.bytes) : std::string("unknown"),
+      "(" + pre.memory.source + ")");
+  row(out, "fluid steps, DEM steps", g(est.fluid_steps) + ", " + g(est.dem_steps));
+  row(out, "run time, fluid", fluid_solved ? human_seconds(est.run_time_fluid) : "-",
+      std::string("(") + g(R::seconds_per_cell_update) + " s per cell-update)");
+  row(out, "run time, DEM", human_seconds(est.run_time_dem),
+      std::string("(") + g(R::seconds_per_particle_step) + " s per particle-step, full pipe)");
+  row(out, "run time, total", human_seconds(est.run_time_fluid + est.run_time_dem));
+  if (!pre.warnings.empty()) {
+    out << "\nWarnings (outside the measured stability range; docs/validation/stability.md):\n";
+    for (const std::string& w : pre.warnings) out << "  - " << w << "\n";
+  }
   return 0;
 }
 

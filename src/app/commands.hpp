@@ -8,10 +8,13 @@ namespace ibdem::app {
 
 struct RunOptions {
   std::string case_path;
-  std::string out_dir;                 // empty: runs/<case file stem>
-  std::vector<std::string> overrides;  // key=value
-  std::string restart_dir;             // empty: a fresh run
-  int threads = 0;                     // 0: OpenMP's default
+  std::string out_dir;                   // empty: runs/<case file stem>
+  std::vector<std::string> overrides;    // key=value
+  std::string restart_dir;               // empty: a fresh run
+  int threads = 0;                       // 0: OpenMP's default
+  bool overwrite = false;                // a fresh run may write into a non-empty folder
+  bool restart_from_last_valid = false;  // --restart: past an unreadable latest checkpoint
+  std::string command_line;              // as given, for provenance.json
 };
 
 /// `ibdem run`: returns the process exit code.

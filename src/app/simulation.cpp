@@ -24,15 +24,6 @@ namespace {
 
 std::atomic<bool> g_stop_requested{false};
 
-std::uint64_t steps_in(double interval, double dt, const char* key) {
-  const double n = std::round(interval / dt);
-  if (n < 1.0 || std::abs(n * dt - interval) > 1e-9 * std::max(interval, dt))
-    throw InputError(
-        key, std::to_string(interval),
-        "must be a whole number of fluid steps (time.fluid_step = " + std::to_string(dt) + " s)");
-  return static_cast<std::uint64_t>(n);
-}
-
 // Series columns (docs/outputs.md).
 const std::vector<std::string> kSeriesHeader = {"time",
                                                 "grains",
@@ -65,10 +56,11 @@ void Simulation::request_stop() { g_stop_requested.store(true); }
 
 Simulation::Simulation(const io::Case& c, fs::path out, Log& log)
     : case_(c), case_text_(io::to_toml(c)), out_(std::move(out)), log_(log) {
-  const double dt = c.time.fluid_step;
-  steps_total_ = static_cast<std::uint64_t>(std::llround(c.time.end / dt));
-  steps_per_output_ = steps_in(c.output.every, dt, "output.every");
-  steps_per_checkpoint_ = steps_in(c.output.checkpoint_every, dt, "output.checkpoint_every");
+  // The step counts, by the rules validate() checks (io/config/case.hpp); 0: none.
+  steps_total_ = io::fluid_step_count(c);
+  steps_per_output_ = io::steps_per_interval(c, c.output.every, "output.every");
+  steps_per_checkpoint_ =
+      io::steps_per_interval(c, c.output.checkpoint_every, "output.checkpoint_every");
   geometry::PipePath pipe(c.pipe);
   dem_ = std::make_unique<dem::DemSystem>(c.particles, c.wall, c.contact, c.dem, pipe);
   if (io::solves_fluid(c)) {
@@ -78,13 +70,8 @@ Simulation::Simulation(const io::Case& c, fs::path out, Log& log)
     fluid_ = std::make_unique<fluid::FluidSolver>(fluid_grid_->grid, fluid::pipe_level_set(*pipe_),
                                                   fluid_config(c, fluid_grid_->inlet_area));
     averages_ = std::make_unique<FluidAverages>(*fluid_);
-    if (c.output.fluid_every > 0.0)
-      steps_per_fluid_output_ = steps_in(c.output.fluid_every, dt, "output.fluid_every");
-    average_first_step_ =
-        std::isfinite(c.output.average_start)
-            ? std::max<std::uint64_t>(
-                  1, static_cast<std::uint64_t>(std::ceil(c.output.average_start / dt - 1e-9)))
-            : std::numeric_limits<std::uint64_t>::max();
+    steps_per_fluid_output_ = io::steps_per_interval(c, c.output.fluid_every, "output.fluid_every");
+    average_first_step_ = io::average_first_step(c);
     const grid::Grid& g = fluid_grid_->grid;
     log_.info("fluid grid: " + std::to_string(g.n(0)) + " x " + std::to_string(g.n(1)) + " x " +
               std::to_string(g.n(2)) + " cells of h = " + io::format_number(g.h()) + " m, " +
@@ -304,60 +291,11 @@ void Simulation::restore(const fs::path& state_file) {
   restored_ = true;
 }
 
-void Simulation::start_from(const fs::path& from) {
-  const std::string key = "initial.from";
-  fs::path state_file;
-  try {
-    state_file = io::CheckpointStore::resolve_restart(from);
-  } catch (const Error& e) {
-    throw InputError(key, from.string(), std::string("no checkpoint there: ") + e.what());
-  }
-  io::ArchiveReader ar(state_file);
-  const io::Case src = io::read_case(ar.case_text());
-  // What the stored state depends on must be the same: the pipe (wall slots and hints), the
-  // grains' size and density (their masses and inertias are stored), the Verlet skin (the
-  // stored neighbour list) and the insertion (its sequence goes on). The rest may change: how
-  // the fluid is solved, and the materials, contact options and gravity (e.g. a sensitivity
-  // study on a bed formed once; the contact histories are tangential displacements).
-  io::Case a = src;
-  const io::Case& b = case_;
-  a.title = b.title;
-  a.particles.material = b.particles.material;
-  a.wall = b.wall;
-  a.contact = b.contact;
-  a.dem.gravity = b.dem.gravity;
-  a.fluid = b.fluid;
-  a.inlet = b.inlet;
-  a.coupling = b.coupling;
-  a.grid = b.grid;
-  a.time = b.time;
-  a.output = b.output;
-  a.analysis = b.analysis;
-  a.initial = b.initial;
-  for (const io::SchemaEntry& e : io::case_schema())
-    if (e.write(a) != e.write(b))
-      throw InputError(key, state_file.string(),
-                       "that run's " + e.key + " is " + e.write(a) + ", this case's " + e.write(b) +
-                           "; the pipe, the grains' diameter and density, dem.skin and the "
-                           "insertion keys must be the same (the grid, fluid, coupling, inlet, "
-                           "time, output, materials, contact options and gravity may differ)");
-  const double t0 = ar.read_value<double>("dem.time");
-  const double dt = case_.time.fluid_step;
-  const double n = std::round(t0 / dt);
-  if (std::abs(n * dt - t0) > 1e-9 * std::max(t0, dt))
-    throw InputError(
-        key, state_file.string(),
-        "its time, " + io::format_number(t0) +
-            " s, is not a whole number of this case's fluid steps (time.fluid_step = " +
-            io::format_number(dt) + " s)");
-  if (static_cast<std::uint64_t>(n) >= steps_total_)
-    throw InputError("time.end", io::format_number(case_.time.end),
-                     "must be later than the start taken from initial.from, t = " +
-                         io::format_number(t0) + " s");
-  if (inserter_ && !ar.has("insertion.state"))
-    throw InputError(key, state_file.string(),
-                     "that run inserted no grains, so its insertion sequence cannot go on; "
-                     "set insertion.rate = 0 or start from a run with grains");
+void Simulation::start_from(const StartSource& from) {
+  const io::ArchiveReader& ar = *from.archive;
+  const io::Case& src = from.source;
+  const fs::path& state_file = from.state_file;
+  const double t0 = from.time;
 
   // The grains and the insertion sequence, as a restart reads them. The held fluid force
   // (external_force) is the other run's; this run's first coupled step replaces it before any
@@ -381,7 +319,7 @@ void Simulation::start_from(const fs::path& from) {
     f.time = t0;  // the inlet schedule and the clocks go on from t0
     fluid_->set_state(f);
   }
-  fluid_step_ = static_cast<std::uint64_t>(n);
+  fluid_step_ = from.step;
   log_.info("initial.from: " + fs::absolute(state_file).string() + ", t = " +
             io::format_number(t0) + " s, " + std::to_string(dem_->particles().size()) + " grains");
 }
@@ -648,6 +586,8 @@ bool Simulation::run() {
   }
   Progress progress(log_, time(), case_.time.end, case_.output.progress_every, isatty(1) != 0);
   const std::uint64_t first = fluid_step_;
+  // Whether this step is one of every n-th (n = 0: none).
+  const auto every = [this](std::uint64_t n) { return n > 0 && fluid_step_ % n == 0; };
   while (fluid_step_ < steps_total_) {
     // 1. the fluid (coupling.mode = "fluid").
     if (fluid_) {
@@ -662,13 +602,10 @@ bool Simulation::run() {
     if (!exits_.empty()) record_exits();
     // 3. outputs and checkpoints.
     const bool end = fluid_step_ == steps_total_;
-    if (fluid_step_ % steps_per_output_ == 0 || end) write_output();
-    if (fluid_ &&
-        ((steps_per_fluid_output_ > 0 && fluid_step_ % steps_per_fluid_output_ == 0) || end))
-      write_fluid_images();
+    if (every(steps_per_output_) || end) write_output();
+    if (fluid_ && (every(steps_per_fluid_output_) || end)) write_fluid_images();
     const bool stop = g_stop_requested.load();
-    if (fluid_step_ % steps_per_checkpoint_ == 0 || fluid_step_ == steps_total_ || stop)
-      write_checkpoint();
+    if (every(steps_per_checkpoint_) || end || stop) write_checkpoint();
     progress.update(time(), static_cast<long>(fluid_step_ - first));
     if (stop) {
       log_.info("stopped on request at t = " + io::format_number(time()) +

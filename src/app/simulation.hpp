@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "app/fluid_fields.hpp"
+#include "app/start_source.hpp"
 #include "core/log.hpp"
 #include "coupling/dem_coupling.hpp"
 #include "dem/dem_system.hpp"
@@ -46,16 +47,13 @@ class Simulation {
   /// Continue from a checkpoint (state.bin) of a run of the same case.
   void restore(const std::filesystem::path& state_file);
 
-  /// A fresh run that starts from another run's checkpoint (the case key initial.from; `from` is
-  /// an output folder, checkpoint folder or state.bin): at that checkpoint's time, with its grains
-  /// (positions, velocities, contact histories), the insertion sequence where it stopped, and its
-  /// fluid velocity resampled onto this run's grid (fluid/resample.hpp; pressure and the
-  /// explicit-term history start afresh, the first projection makes the field divergence-free).
-  /// The pipe, the grains' diameter and density, dem.skin and the insertion keys must equal
-  /// that run's (InputError naming the first that differs); the grid, fluid, coupling, inlet,
-  /// time, output, the materials, contact options and gravity may differ. Exits are counted from
-  /// this run's start. Throws InputError before anything is written.
-  void start_from(const std::filesystem::path& from);
+  /// A fresh run that starts from another run's checkpoint (the case key initial.from, resolved
+  /// and checked by resolve_start_source, app/start_source.hpp): at that checkpoint's time, with
+  /// its grains (positions, velocities, contact histories), the insertion sequence where it
+  /// stopped, and its fluid velocity resampled onto this run's grid (fluid/resample.hpp;
+  /// pressure and the explicit-term history start afresh, the first projection makes the field
+  /// divergence-free). Exits are counted from this run's start.
+  void start_from(const StartSource& from);
 
   /// Advance to time.end (or until a stop is requested), writing outputs and checkpoints.
   /// Returns false if stopped early by request_stop().
@@ -66,6 +64,8 @@ class Simulation {
   static void request_stop();
 
   double time() const;
+  /// Fluid steps taken since t = 0 (t = fluid_step() * time.fluid_step).
+  std::uint64_t fluid_step() const { return fluid_step_; }
   const dem::DemSystem& dem() const { return *dem_; }
   /// The fluid solver (coupling.mode "fluid"), or nullptr.
   const fluid::FluidSolver* fluid() const { return fluid_.get(); }

@@ -12,6 +12,18 @@ class Error : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A run that this machine cannot hold: the estimated memory exceeds the available memory.
+class ResourceError : public Error {
+ public:
+  using Error::Error;
+};
+
+/// An output folder that another living run holds (its lock file is locked).
+class BusyError : public Error {
+ public:
+  using Error::Error;
+};
+
 /// A case-file (or command-line) value that is missing, mistyped or impossible.
 class InputError : public Error {
  public:

@@ -25,6 +25,13 @@ void Log::line(const std::string& prefix, const std::string& message) {
 void Log::info(const std::string& message) { line("", message); }
 void Log::warn(const std::string& message) { line("warning: ", message); }
 
+void Log::error(const std::string& message) {
+  char stamp[32];
+  std::snprintf(stamp, sizeof stamp, "[%9.1f s] ", elapsed_s());
+  std::lock_guard lock(mutex_);
+  if (file_) file_ << stamp << "error: " << message << '\n' << std::flush;
+}
+
 Progress::Progress(Log& log, double t_start, double t_end, double interval_s, bool is_tty)
     : log_(log), t_start_(t_start), t_end_(t_end), interval_s_(interval_s), tty_(is_tty) {}
 

@@ -16,6 +16,9 @@ class Log {
   void open(const std::string& path);
   void info(const std::string& message);
   void warn(const std::string& message);
+  /// A fatal error, to the log file only ("error: " prefix): the program's top level prints it
+  /// on stderr, so that it is not shown twice.
+  void error(const std::string& message);
   /// Terminal only (the progress line), no newline handling.
   std::ostream& terminal() { return *terminal_; }
   double elapsed_s() const;

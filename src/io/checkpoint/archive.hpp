@@ -22,6 +22,7 @@
 
 #include "core/error.hpp"
 #include "core/vec3.hpp"
+#include "core/version.hpp"
 
 namespace ibdem {
 class AtomicFile;
@@ -66,9 +67,10 @@ std::uint64_t fnv1a64(const void* data, std::size_t bytes, std::uint64_t h = kFn
 
 class ArchiveWriter {
  public:
-  /// Open `path` (through a temporary name) and write the code version and the case text.
+  /// Open `path` (through a temporary name) and write the code version (default: this build's,
+  /// core/version.hpp) and the case text.
   ArchiveWriter(std::filesystem::path path, std::string_view case_text,
-                std::string_view code_version = IBDEM_VERSION);
+                std::string_view code_version = version());
   ~ArchiveWriter();  // without commit(), nothing appears under `path`
   ArchiveWriter(const ArchiveWriter&) = delete;
   ArchiveWriter& operator=(const ArchiveWriter&) = delete;

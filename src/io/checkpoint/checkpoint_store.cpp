@@ -8,6 +8,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "io/checkpoint/archive.hpp"
 
 namespace ibdem::io {
 
@@ -71,6 +72,19 @@ std::vector<fs::path> CheckpointStore::list() const {
   return dirs;
 }
 
+std::optional<fs::path> CheckpointStore::newest_valid() const {
+  const std::vector<fs::path> all = list();
+  for (auto it = all.rbegin(); it != all.rend(); ++it) {
+    try {
+      (void)ArchiveReader(*it / "state.bin");
+      return *it / "state.bin";
+    } catch (const Error&) {
+      // damaged: try the next older one
+    }
+  }
+  return std::nullopt;
+}
+
 fs::path CheckpointStore::resolve_restart(const fs::path& dir) {
   if (fs::is_regular_file(dir)) return dir;
   if (fs::is_regular_file(dir / "state.bin")) return dir / "state.bin";
@@ -84,7 +98,7 @@ fs::path CheckpointStore::resolve_restart(const fs::path& dir) {
   // No `latest` yet (killed right after the first state.bin was renamed into place): a
   // state.bin only ever appears complete, so the newest folder holding one is safe to use.
   if (const auto all = store.list(); !all.empty()) return all.back() / "state.bin";
-  throw Error("--restart " + dir.string() +
+  throw Error(dir.string() +
               ": no checkpoint found (expected DIR/checkpoints/latest, DIR/latest or "
               "DIR/state.bin)");
 }

@@ -34,6 +34,9 @@ class CheckpointStore {
   /// The complete checkpoint folders (with a state.bin), oldest first.
   std::vector<std::filesystem::path> list() const;
 
+  /// The newest checkpoint whose state.bin reads back whole (magic, size, checksum), if any.
+  std::optional<std::filesystem::path> newest_valid() const;
+
   /// Resolve a `--restart DIR` argument to a state.bin: DIR may be an output folder, its
   /// checkpoints/ folder, one checkpoint folder, or a state.bin itself. An output folder without
   /// `latest` falls back to its newest checkpoint folder. Throws ibdem::Error if none is found.

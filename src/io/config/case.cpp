@@ -2,10 +2,15 @@
 #include "io/config/case.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
+
 #include "core/constants.hpp"
+#include "core/error.hpp"
 #include "dem/contact/contact_times.hpp"
 #include "dem/contact/hertz_mindlin.hpp"
 #include "io/config/case_schema.hpp"
+#include "io/config/toml_text.hpp"
 
 namespace ibdem::io {
 
@@ -56,6 +61,49 @@ double rayleigh_time(const Case& c) {
   const auto& m = c.particles.material;
   const double g = m.youngs_modulus / (2.0 * (1.0 + m.poisson_ratio));
   return dem::rayleigh_time(0.5 * c.particles.diameter, c.particles.density, g, m.poisson_ratio);
+}
+
+std::uint64_t fluid_step_count(const Case& c) {
+  const double n = std::round(c.time.end / c.time.fluid_step);
+  if (!(n >= 1.0 && n <= kMaxSteps))
+    throw InputError("time.end", float_text(c.time.end),
+                     "time.end / time.fluid_step = " + float_text(c.time.end / c.time.fluid_step) +
+                         " fluid steps, which must be in [1, 2^53] (time.fluid_step = " +
+                         float_text(c.time.fluid_step) + " s)");
+  if (std::abs(n * c.time.fluid_step - c.time.end) > 1e-9 * c.time.end)
+    throw InputError("time.end", float_text(c.time.end),
+                     "must be a whole number of fluid steps (time.fluid_step = " +
+                         float_text(c.time.fluid_step) + " s): the nearest are " +
+                         float_text(std::max(1.0, std::floor(c.time.end / c.time.fluid_step)) *
+                                    c.time.fluid_step) +
+                         " and " +
+                         float_text(std::ceil(c.time.end / c.time.fluid_step) * c.time.fluid_step) +
+                         " s");
+  return static_cast<std::uint64_t>(n);
+}
+
+std::uint64_t steps_per_interval(const Case& c, double interval, const std::string& key) {
+  const double dt = c.time.fluid_step;
+  if (interval == 0.0 || std::isinf(interval)) return 0;
+  if (!(interval > 0.0)) throw InputError(key, float_text(interval), "must be > 0");
+  const double total = static_cast<double>(fluid_step_count(c));
+  const double n = std::round(interval / dt);
+  if (n > total) return 0;  // longer than the run: only its first and last instants
+  if (n < 1.0 || std::abs(n * dt - interval) > 1e-9 * std::max(interval, dt))
+    throw InputError(key, float_text(interval),
+                     "must be a whole number of fluid steps (time.fluid_step = " + float_text(dt) +
+                         " s): the nearest are " +
+                         float_text(std::max(1.0, std::floor(interval / dt)) * dt) + " and " +
+                         float_text(std::max(1.0, std::ceil(interval / dt)) * dt) + " s");
+  return static_cast<std::uint64_t>(n);
+}
+
+std::uint64_t average_first_step(const Case& c) {
+  const double dt = c.time.fluid_step;
+  const double first = std::max(1.0, std::ceil(c.output.average_start / dt - 1e-9));
+  if (!(first <= static_cast<double>(fluid_step_count(c))))
+    return std::numeric_limits<std::uint64_t>::max();  // inf, or after the end: no averages
+  return static_cast<std::uint64_t>(first);
 }
 
 double cell_size(const Case& c) {

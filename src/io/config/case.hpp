@@ -4,6 +4,7 @@
 // geometry/pipe_path.hpp); the tables that have no module yet are defined here. The schema
 // (case_schema.hpp) maps each key to a member; read_case fills, validate checks, to_toml writes.
 #include <array>
+#include <cstdint>
 #include <filesystem>
 #include <limits>
 #include <optional>
@@ -157,6 +158,22 @@ double hertz_time_grain_grain(const Case& c, double v);
 double hertz_time_grain_wall(const Case& c, double v);
 /// Rayleigh time of the grains, s.
 double rayleigh_time(const Case& c);
+/// Step counts. Time is counted in whole fluid steps (t = n time.fluid_step), so each instant a
+/// case names (time.end, output and checkpoint intervals) must be a whole number of fluid steps,
+/// and every count must stay exact in a double (2^53) so that n dt has no rounding drift and
+/// no float-to-integer conversion overflows. validate() enforces these rules; the run takes its
+/// counts from the same functions.
+inline constexpr double kMaxSteps = 9007199254740992.0;  // 2^53
+/// Fluid steps of the whole run, time.end / time.fluid_step (a validated case).
+std::uint64_t fluid_step_count(const Case& c);
+/// Fluid steps between two instants `interval` s apart (output.every, output.checkpoint_every,
+/// output.fluid_every), or 0 for none: an infinite or zero interval, or one longer than the
+/// run (then only the run's first and last instants are written). Throws InputError naming
+/// `key` if the interval is not a whole number of fluid steps.
+std::uint64_t steps_per_interval(const Case& c, double interval, const std::string& key);
+/// The first fluid step sampled by the time averages (output.average_start), or UINT64_MAX for
+/// none (inf, or a start after time.end).
+std::uint64_t average_first_step(const Case& c);
 /// Fluid cell size h, m: grid.cell_size if set, else particles.diameter / grid.cells_per_diameter.
 double cell_size(const Case& c);
 /// Whether the case solves the fluid (coupling.mode "fluid" or "resolved").

@@ -123,6 +123,14 @@ void validate(const Case& c) {
   positive("time.fluid_step", c.time.fluid_step);
   if (!(c.time.dem_substeps >= 1))
     throw InputError("time.dem_substeps", std::to_string(c.time.dem_substeps), "must be >= 1");
+  // Whole fluid steps, counts exact in a double (case.hpp, kMaxSteps).
+  const double dem_steps =
+      static_cast<double>(fluid_step_count(c)) * static_cast<double>(c.time.dem_substeps);
+  if (!(dem_steps <= kMaxSteps))
+    throw InputError("time.dem_substeps", std::to_string(c.time.dem_substeps),
+                     "the run would take " + sig(dem_steps) +
+                         " DEM steps (time.end / time.fluid_step * time.dem_substeps), more than "
+                         "2^53, beyond which the step counter is not exact");
   // (Not with coupling.mode = "fluid": there are no grains.)
   if (c.coupling.mode != CouplingMode::fluid) {
     const double v = c.contact.max_impact_speed;
@@ -216,10 +224,27 @@ void validate(const Case& c) {
   positive_or_inf("output.checkpoint_every", c.output.checkpoint_every);
   positive_or_inf("output.progress_every", c.output.progress_every);
   non_negative("output.fluid_every", c.output.fluid_every);
+  (void)steps_per_interval(c, c.output.every, "output.every");
+  (void)steps_per_interval(c, c.output.checkpoint_every, "output.checkpoint_every");
+  (void)steps_per_interval(c, c.output.fluid_every, "output.fluid_every");
   if (!(c.output.average_start >= 0.0))
     throw InputError("output.average_start", num(c.output.average_start),
                      "must be >= 0 (inf: none)");
   if (solves_fluid(c)) {
+    // The grid's size: counts within the index arithmetic (2^48 cells: 70 PB at the solver's
+    // 250 B per cell, far beyond any machine; app/preflight.cpp refuses what this one cannot
+    // hold).
+    {
+      const double h = cell_size(c);
+      const Vec3 ext = pipe.bounding_box().hi - pipe.bounding_box().lo;
+      const double cells =
+          (std::ceil(ext.x / h) + 16) * (std::ceil(ext.y / h) + 16) * (std::ceil(ext.z / h) + 16);
+      if (!(cells <= 281474976710656.0))
+        throw InputError(c.grid.cell_size ? "grid.cell_size" : "grid.cells_per_diameter",
+                         c.grid.cell_size ? num(*c.grid.cell_size) : num(c.grid.cells_per_diameter),
+                         "the fluid grid would hold " + sig(cells) + " cells (h = " + sig(h) +
+                             " m), more than 2^48");
+    }
     // The grid's rules (open ends on box faces; a whole number of cells between them).
     try {
       (void)fluid::make_pipe_grid(pipe, cell_size(c));

@@ -18,7 +18,8 @@ checkpoint_every = 0.1'
 printf '%s\n[time]\nend = 0.2\n' "$base" > "$work/a.toml"
 "$ibdem" run "$work/a.toml" --out "$work/run" > "$work/a.log"
 fail=0
-snapshot() { (cd "$work/run" && find . -type f ! -name log.txt -print0 | sort -z | xargs -0 md5sum); }
+# (log.txt records the refused attempt; ibdem.lock holds the pid of the last claimant.)
+snapshot() { (cd "$work/run" && find . -type f ! -name log.txt ! -name ibdem.lock -print0 | sort -z | xargs -0 md5sum); }
 before=$(snapshot)
 reject() {  # NAME FILE: the restart must fail with the message and leave the folder as it was
   if "$ibdem" run "$2" --restart "$work/run" > "$work/$1.log" 2>&1; then

@@ -95,14 +95,16 @@ TEST(FluidCase, SolverKeysAreChecked) {
 }
 
 TEST(FluidCase, AdaptiveStepLiftsOnlyTheCourantRuleAndFluidModeTheDemRule) {
-  const std::vector<std::string> big_step = {"time.fluid_step=0.02", "coupling.mode=\"fluid\""};
+  // (output.every = 0.1: a whole number of the 0.02-s steps, as every output interval must be.)
+  const std::vector<std::string> big_step = {"time.fluid_step=0.02", "coupling.mode=\"fluid\"",
+                                             "output.every=0.1"};
   invalid(big_step, "time.fluid_step", "Courant number");
   auto adaptive = big_step;
   adaptive.push_back("fluid.step_control=\"adaptive\"");
   EXPECT_NO_THROW(validate(rc(adaptive)));
   // With grains (mode "none") the DEM step rule still applies.
-  invalid({"time.fluid_step=0.02", "fluid.step_control=\"adaptive\""}, "time.dem_substeps",
-          "Hertz contact time");
+  invalid({"time.fluid_step=0.02", "output.every=0.1", "fluid.step_control=\"adaptive\""},
+          "time.dem_substeps", "Hertz contact time");
   // The viscous limit applies to adaptive steps too: nu dt / h^2 = 1e-3 * 1e-3 / 1e-6 = 1.
   invalid({"coupling.mode=\"fluid\"", "fluid.step_control=\"adaptive\"", "fluid.viscosity=1.0"},
           "time.fluid_step", "viscous number");

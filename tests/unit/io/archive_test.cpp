@@ -3,6 +3,7 @@
 // at any length) must be rejected with ibdem::Error, since FNV-1a-64 changes with any single
 // byte and the header records the payload size. Source: the format in io/checkpoint/archive.hpp.
 #include "io/checkpoint/archive.hpp"
+#include "core/version.hpp"
 
 #include <gtest/gtest.h>
 
@@ -104,7 +105,7 @@ TEST(Archive, DefaultCodeVersionIsTheBuildVersion) {
     ArchiveWriter w(dir / "a.bin", "case");
     w.commit();
   }
-  EXPECT_EQ(ArchiveReader(dir / "a.bin").code_version(), IBDEM_VERSION);
+  EXPECT_EQ(ArchiveReader(dir / "a.bin").code_version(), std::string(ibdem::version()));
 }
 
 TEST(Archive, WrongTypeCountOrNameIsAnError) {
