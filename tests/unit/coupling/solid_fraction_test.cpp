@@ -5,6 +5,7 @@
 //    x over a 400 x 400 (y, z) raster (the integrand is continuous and piecewise linear, so the
 //    quadrature error is O(1/400^2) ~ 1e-5; tolerance 1e-4 also covers the eps = 0.01 widening,
 //    O(eps^2));
+//  - cells: the list holds exactly the cells of positive plane-cube fraction (brute force);
 //  - volume: (4/3) pi r^3 exactly after normalisation (tolerance 1e-12 relative: round-off of a
 //    sum of ~10^3 terms); before normalisation the leading error without the curvature shift is
 //    the analytic h^2/(4 r^2) (docs/theory/ib.md: sum of a ramp of variance h^2/12 over a sphere
@@ -90,7 +91,8 @@ TEST(SolidFraction, VolumeExactAfterNormalisationAndFractionsInUnitInterval) {
   std::mt19937_64 rng(20261212);
   SolidFractionList list;
   for (double r_over_h : {1.5, 3.0, 6.0}) {
-    const double r = r_over_h * kGrid.h, v = sphere_volume(r);
+    // the oracle's own (4/3) pi r^3, not sphere_volume(), which the normalisation uses
+    const double r = r_over_h * kGrid.h, v = 4.0 / 3.0 * kPi * r * r * r;
     double raw_min = 1e9, raw_max = -1e9, lambda_max = 0.0;
     for (int t = 0; t < 1000; ++t) {
       const Sphere s{random_centre(rng, kGrid), r};
@@ -112,6 +114,51 @@ TEST(SolidFraction, VolumeExactAfterNormalisationAndFractionsInUnitInterval) {
         "max |lambda| = %.2e, h^2/(4 r^2) = %.3e\n",
         r_over_h, raw_min, raw_max, lambda_max, leading);
     EXPECT_LT(std::max(-raw_min, raw_max), 0.25 * leading);
+  }
+}
+
+// Oracle: brute force over every cell of a box around the sphere. The list must hold exactly the
+// cells whose plane-cube fraction, evaluated directly (no early exits at the ramp's ends), is
+// positive, each with that raw fraction (1e-14: the same formula, another order of operations;
+// cells below 1e-12 are left out on both sides, where round-off decides). Catches a ramp cut
+// short (cells of small fraction lost: a jump in the forcing as the sphere moves) or a wrong
+// lattice offset.
+TEST(SolidFraction, ListHoldsEveryCellWithAPositiveRawFraction) {
+  std::mt19937_64 rng(99);
+  SolidFractionList list;
+  for (double r_over_h : {1.5, 3.0}) {
+    for (int t = 0; t < 20; ++t) {
+      const Sphere s{random_centre(rng, kGrid), r_over_h * kGrid.h};
+      solid_fraction(s, kGrid, list, {true, false});  // raw fractions, curvature shift on
+      std::map<std::tuple<int, int, int>, double> listed;
+      for (const CellWeight& c : list.cells) {
+        if (c.alpha > 1e-12) listed[{c.i, c.j, c.k}] = c.alpha;
+      }
+      const double rr = s.r / kGrid.h, r_eff = rr - 1.0 / (12.0 * rr);
+      const Vec3 q = (s.x - kGrid.origin) / kGrid.h - Vec3{0.5, 0.5, 0.5};  // cell centres at ints
+      std::size_t found = 0;
+      const int lo[3] = {static_cast<int>(q.x - rr) - 3, static_cast<int>(q.y - rr) - 3,
+                         static_cast<int>(q.z - rr) - 3};
+      const int span = static_cast<int>(2.0 * rr) + 7;
+      for (int k = lo[2]; k < lo[2] + span; ++k) {
+        for (int j = lo[1]; j < lo[1] + span; ++j) {
+          for (int i = lo[0]; i < lo[0] + span; ++i) {
+            const Vec3 d{i - q.x, j - q.y, k - q.z};
+            const double dist = norm(d);
+            const double a =
+                dist < 1e-9 ? 1.0
+                            : plane_cube_fraction(r_eff - dist, d.x / dist, d.y / dist, d.z / dist);
+            if (!(a > 1e-12)) continue;
+            ++found;
+            const auto it = listed.find({i, j, k});
+            ASSERT_TRUE(it != listed.end()) << "cell " << i << " " << j << " " << k << ", alpha "
+                                            << a << " missing (r/h = " << r_over_h << ")";
+            EXPECT_NEAR(it->second, a, 1e-14);
+          }
+        }
+      }
+      EXPECT_EQ(found, listed.size()) << "r/h = " << r_over_h;
+    }
   }
 }
 

@@ -109,6 +109,49 @@ TEST(HertzKernel, DampingAddedAfterCapWhileSticking) {
   EXPECT_NEAR(norm(g.ft), c.mu * g.fn, 1e-12 * g.fn);
 }
 
+// Oracle: the law's formulas (hertz_mindlin.hpp header; LIGGGHTS normal_model_hertz.h,
+// tangential_model_history.h), evaluated here from the material data, not from combine(): a
+// sticking contact with a known spring and relative velocity gives Fn = kn dn - gn vn and
+// Ft = -kt xi - gt vt with xi = xi_old + vt dt, and a sliding one (LIGGGHTS cap) Ft = mu |Fn|
+// along -xi with the spring reset to xi = -Ft/kt. Tolerance 1e-12 relative: the same
+// arithmetic in another order (round-off). Catches any constant of the law off by any amount
+// (stiffness, damping, their signs, E*, G*, beta) and a spring reset with the wrong sign, which
+// the impact tests (2 % bands, gross sliding independent of kt) do not.
+TEST(HertzKernel, ForcesFollowTheLiggghtsFormulas) {
+  const Solid& p = kPaperGrain;
+  const double e = 0.5, mu = 0.25;
+  const PairCoefficients c = combine(material(p, e, mu), material(p, e, mu));
+  const double e_star = p.youngs_modulus / (2.0 * (1.0 - p.poisson_ratio * p.poisson_ratio));
+  const double g_star =
+      p.youngs_modulus / (4.0 * (2.0 - p.poisson_ratio) * (1.0 + p.poisson_ratio));
+  const double beta = std::log(e) / std::sqrt(std::log(e) * std::log(e) + kPi * kPi);
+  const double dn = 5e-5, r = 1.5e-3, m = 6e-5, dt = 1e-5;
+  const double q = std::sqrt(r * dn), sn = 2.0 * e_star * q, st = 8.0 * g_star * q;
+  const double kn = 4.0 / 3.0 * e_star * q, kt = st;
+  const double gn = -2.0 * std::sqrt(5.0 / 6.0) * beta * std::sqrt(sn * m);
+  const double gt = -2.0 * std::sqrt(5.0 / 6.0) * beta * std::sqrt(st * m);
+  const Vec3 n{0.0, 0.0, 1.0}, v_rel{0.01, -0.02, -0.05}, vt{0.01, -0.02, 0.0};
+  // Sticking: kt |xi| ~ 2e-3 N and gt |vt| ~ 6e-3 N, far below mu Fn ~ 0.09 N.
+  Vec3 xi{1e-7, 2e-7, 0.0};
+  const Vec3 xi_new = xi + dt * vt;
+  const ContactForce f = hertz_mindlin(c, n, dn, v_rel, r, m, dt, xi);
+  ASSERT_FALSE(f.sliding);
+  const double fn = kn * dn - gn * v_rel.z;
+  EXPECT_NEAR(f.fn, fn, 1e-12 * fn);
+  const Vec3 ft = -kt * xi_new - gt * vt;
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_NEAR(xi[a], xi_new[a], 1e-12 * norm(xi_new)) << a;
+    EXPECT_NEAR(f.ft[a], ft[a], 1e-12 * norm(ft)) << a;
+    EXPECT_NEAR(f.force[a], ft[a] + (a == 2 ? fn : 0.0), 1e-12 * fn) << a;
+  }
+  // Sliding: a spring of 1e-4 m (kt xi ~ 0.8 N > mu Fn) along +x, no tangential velocity.
+  Vec3 xi2{1e-4, 0.0, 0.0};
+  const ContactForce g = hertz_mindlin(c, n, dn, {0.0, 0.0, -0.05}, r, m, dt, xi2);
+  ASSERT_TRUE(g.sliding);
+  EXPECT_NEAR(g.ft.x, -mu * fn, 1e-12 * mu * fn);
+  EXPECT_NEAR(xi2.x, mu * fn / kt, 1e-12 * mu * fn / kt);  // xi = -Ft/kt, along +x
+}
+
 TEST(HertzKernel, ContactPointAtRadiusMinusHalfOverlap) {
   const Vec3 n{0.0, 0.0, 1.0};
   EXPECT_EQ(contact_radius(3e-3, 1e-4), 3e-3 - 0.5e-4);
