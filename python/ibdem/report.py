@@ -79,6 +79,8 @@ def headline(run):
     dpw = dp[w] if len(dp) else dp
     rows.append(("Δp inlet to outlet", float(np.nanmean(dpw)) if np.isfinite(dpw).any() else float("nan"),
                  "Pa", "time mean of `pressure_drop` over the window"))
+    wt = _wall_seconds(run)
+    rows.append(("wall time", wt, "s", "the run's wall-clock time (log.txt: its \"finished\" line)"))
     rows.append(("grains in the pipe", float(np.mean(s["grains"][w])) if w.any() else float("nan"), "-",
                  "time mean of `grains` over the window"))
     try:
@@ -93,6 +95,19 @@ def headline(run):
     except ir.Skip:
         pass
     return rows
+
+
+def _wall_seconds(run):
+    """Seconds of the run's last "[ T s] finished" log line, else of its last log line; nan."""
+    lg = os.path.join(run.path, "log.txt")
+    if not os.path.exists(lg):
+        return float("nan")
+    t = float("nan")
+    for ln in open(lg, errors="replace"):
+        m = re.match(r"\[\s*([\d.]+) s\]", ln)
+        if m:
+            t = float(m.group(1))
+    return t
 
 
 def derived(run):
