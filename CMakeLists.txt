@@ -29,6 +29,12 @@ endif()
 if(IBDEM_NATIVE)
   target_compile_options(ibdem_warnings INTERFACE -march=native)
 endif()
+if(IBDEM_FUZZ)
+  # Every library instrumented for libFuzzer's coverage and checked by the sanitizers (fuzz/).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(IBDEM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

@@ -6,6 +6,7 @@
 #include <csignal>
 #include <filesystem>
 #include <iostream>
+#include <new>
 
 #include "app/check_command.hpp"
 #include "app/exit_codes.hpp"
@@ -147,7 +148,9 @@ int run_command(const RunOptions& o) {
     } catch (const Error&) {
       last = "unreadable";
     }
-    log.error(std::string(e.what()) + where + "; the last complete checkpoint: " + last +
+    const bool oom = dynamic_cast<const std::bad_alloc*>(&e) != nullptr;
+    log.error((oom ? std::string("out of memory: an allocation failed") : std::string(e.what())) +
+              where + "; the last complete checkpoint: " + last +
               (last == "none" ? "" : "; continue with --restart " + out.string()));
     throw;
   }

@@ -53,6 +53,20 @@ IBDEM_MEMORY_LIMIT=1e6 expect memory-limit-check 4 "IBDEM_MEMORY_LIMIT" check "$
 IBDEM_MEMORY_LIMIT=1e6 expect memory-limit-run 4 "IBDEM_MEMORY_LIMIT" run "$dem" --out "$work/mid" "${mid[@]}"
 absent "$work/mid"
 
+# An allocation that fails during the run (address space capped below the need, the estimate
+# bypassed): exit 4 and the error in log.txt. Not under AddressSanitizer, which reserves far more
+# address space than any cap leaves.
+if ! grep -q AddressSanitizer "$ibdem"; then
+  (ulimit -v 150000; IBDEM_MEMORY_LIMIT=1e12 "$ibdem" run "$dem" --out "$work/oom" --threads 1 \
+     "${mid[@]}" > "$work/oom.out" 2>&1)
+  rc=$?
+  if [ $rc -ne 4 ] || ! grep -q "out of memory" "$work/oom.out" || ! grep -q "error: out of memory" "$work/oom/log.txt"; then
+    echo "FAIL bad-alloc: rc=$rc $(tail -n 2 "$work/oom.out")"; fail=1
+  else
+    echo "ok   bad-alloc (rc 4): $(grep -m1 "out of memory" "$work/oom.out" | cut -c1-120)"
+  fi
+fi
+
 # 3.
 mkdir "$work/mine" && echo "my data" > "$work/mine/series.csv"
 expect not-empty 2 "not empty" run "$dem" --out "$work/mine" --set time.end=0.02
