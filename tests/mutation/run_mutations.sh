@@ -9,7 +9,8 @@
 #   tests/mutation/run_mutations.sh                 # all mutations, table on stdout
 #   ONLY='^(H1|S3)$' tests/mutation/run_mutations.sh  # some of them (regex on the id)
 # Environment: REV (tree to test, default HEAD), WORK (scratch folder, default
-# /tmp/ibdem-mutation), LIST (default tests/mutation/mutations.txt), JOBS (build jobs, default 1).
+# /tmp/ibdem-mutation), LIST (default tests/mutation/mutations.txt), JOBS (build jobs, default 1),
+# FIRST=1 (stop at the first test executable that catches a mutation: faster, a shorter table).
 # Uses ccache when installed (the restored tree then rebuilds from the cache).
 # Exit status: 0 if every mutation was caught, 1 if one survived, 2 if the unmutated tree fails.
 set -euo pipefail
@@ -19,6 +20,7 @@ WORK="${WORK:-/tmp/ibdem-mutation}"
 REV="${REV:-HEAD}"
 JOBS="${JOBS:-1}"
 ONLY="${ONLY:-.}"
+FIRST="${FIRST:-0}"
 TREE="$WORK/tree" BUILD="$WORK/build" LOGS="$WORK/logs"
 PY=/usr/bin/python3
 
@@ -42,17 +44,24 @@ all_targets=$(printf '%s\n' "${targets[@]}" | tr ' ' '\n' | sort -u | tr '\n' ' 
 build() {  # targets... ; log in $LOGS/build.log
   cmake --build "$BUILD" -j"$JOBS" --target "$@" >> "$LOGS/build.log" 2>&1
 }
-# Runs the executables; prints the failed tests (Suite.Name, or EXE:crash / EXE:timeout).
+# Builds and runs the executables one after the other; prints the failed tests (Suite.Name, or
+# EXE:crash / EXE:timeout / EXE:build-error). FIRST=1: stop at the first executable that fails.
 run_tests() {  # log-prefix, executables...
   local tag=$1
   shift
   local exe failed=()
   for exe in "$@"; do
+    if [[ "$tag" != baseline ]] && ! build "$exe"; then
+      failed+=("$exe:build-error")
+      [[ "$FIRST" == 1 ]] && break
+      continue
+    fi
     local log="$LOGS/$tag.$exe.log" rc=0
     OMP_NUM_THREADS=1 timeout 900 "$BUILD/tests/$exe" > "$log" 2>&1 || rc=$?
     if ((rc != 0)); then
       local names
-      names=$(sed -n 's/^\[  FAILED  \] \([A-Za-z0-9_./]*\).*/\1/p' "$log" | sort -u | tr '\n' ' ')
+      names=$(sed -n 's/^\[  FAILED  \] \([A-Za-z0-9_/]*\.[A-Za-z0-9_./]*\).*/\1/p' "$log" |
+        sort -u | tr '\n' ' ')
       if [[ -n "$names" ]]; then
         failed+=("$names")
       elif ((rc == 124)); then
@@ -60,6 +69,7 @@ run_tests() {  # log-prefix, executables...
       else
         failed+=("$exe:crash(rc=$rc)")
       fi
+      [[ "$FIRST" == 1 ]] && break
     fi
   done
   echo "${failed[*]:-}"
@@ -94,12 +104,7 @@ if text.count(old) != 1:
 open(path, "w").write(text.replace(old, new))
 EOF
   # shellcheck disable=SC2086
-  if build ${targets[$k]}; then
-    # shellcheck disable=SC2086
-    caught=$(run_tests "$id" ${targets[$k]})
-  else
-    caught="build error"
-  fi
+  caught=$(run_tests "$id" ${targets[$k]})
   cp -p "$WORK/original" "$TREE/$file"
   touch "$TREE/$file"  # newer than the mutant's objects: the next build recompiles them
   if [[ -z "$caught" ]]; then
