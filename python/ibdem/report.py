@@ -42,6 +42,13 @@ def _num(v, digits=4):
     return f"{v:.{digits}g}"
 
 
+def _maybe_float(v):
+    try:
+        return float(v)
+    except ValueError:
+        return v
+
+
 def _json_safe(a):
     return [None if not math.isfinite(float(v)) else float(v) for v in a]
 
@@ -309,7 +316,7 @@ def build(run_dir, out=None, exe=None, engineering=True, wear=True, progress=Tru
                          "section against time; hydraulic gradient; slip ratio</figcaption></figure>")
     wsum = _csv_rows(os.path.join(adir, "wear_summary.csv"))
     if wsum:
-        parts.append("<h3>Wall-wear map</h3>" + _table([(r[0], float(r[1]), r[2], r[3]) for r in wsum],
+        parts.append("<h3>Wall-wear map</h3>" + _table([(r[0], _maybe_float(r[1]), r[2], r[3]) for r in wsum],
                                                        ["quantity", "value", "unit", "definition"]))
         png = os.path.join(adir, "wear.png")
         if os.path.exists(png):

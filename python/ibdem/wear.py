@@ -28,7 +28,9 @@ duration it gives the energies per area written as `impact_energy`, `shear_work`
 relative wear, 0-1). **Approximation**: the frames (every output.every, 0.05 s in the paper's
 cases) are samples of contacts lasting ~1e-4 s (impacts) to seconds (the bed): the sliding of a
 resting bed's contacts is captured, the energy of the short impacts between frames is not; an
-in-run accumulator at every DEM step would give both (not written by the program yet).
+in-run accumulator at every DEM step gives both: src/dem/wall_wear.hpp (dem::WallWear), whose
+sums the program is to write as RUN/wall_wear.csv (columns IN_RUN_COLUMNS); when that file
+exists, write() uses it instead of the frames (`wear_source` in wear_summary.csv says which).
 """
 import math
 import os
@@ -47,7 +49,7 @@ class WallMesh:
         ds = ds or pipe.diameter / 4
         edges, kinds = [], []
         for seg in pipe.segments:
-            n = max(1, int(round(seg.length / ds)))
+            n = max(1, int(math.floor(seg.length / ds + 0.5)))  # as std::lround (dem::WallWear)
             e = seg.s0 + np.arange(n) * seg.length / n
             edges.append(e)
             kinds += [seg] * n
@@ -137,6 +139,33 @@ def accumulate(run, mesh=None, t0=0.0, t1=math.inf, progress=True):
     return mesh, sums, duration, used
 
 
+IN_RUN_COLUMNS = ["i_s", "i_theta", "s0", "s1", "theta0_deg", "theta1_deg", "area", "impact",
+                  "shear", "archard", "contact_time", "duration"]
+
+
+def from_run_table(run, mesh=None):
+    """(mesh, sums, duration, rows) from RUN/wall_wear.csv, the in-run sums of the program's
+    accumulator (src/dem/wall_wear.hpp: every DEM step, no sampling), or None when the run has
+    none. Columns IN_RUN_COLUMNS; its elements must be this mesh's (checked)."""
+    path = os.path.join(run.path, "wall_wear.csv")
+    if not os.path.exists(path):
+        return None
+    t = ir.read_csv_table(path)
+    mesh = mesh or WallMesh(run.pipe)
+    ns, nt = mesh.shape
+    if len(t.get("i_s", [])) != ns * nt or not np.allclose(
+            np.unique(t["s0"]), mesh.s_edges[:-1], atol=1e-12):
+        raise ValueError(f"{path}: its elements are not the wall mesh of this pipe "
+                         f"({len(t.get('i_s', []))} rows, want {ns * nt})")
+    sums = {k: np.zeros(mesh.shape) for k in ("impact", "shear", "archard", "contacts")}
+    i, j = t["i_s"].astype(int), t["i_theta"].astype(int)
+    for k, col in (("impact", "impact"), ("shear", "shear"), ("archard", "archard"),
+                   ("contacts", "contact_time")):
+        sums[k][i, j] = t[col]
+    duration = float(t["duration"][0]) if len(t["duration"]) else 0.0
+    return mesh, sums, duration
+
+
 def table(mesh, sums, duration):
     """Rows of wear.csv: one per element."""
     A = mesh.area
@@ -215,7 +244,13 @@ def plot(path, mesh, sums, margin=None):
 def write(run, out, t0=0.0, t1=math.inf, progress=True):
     """wear.csv, wear.vtp, wear.png and wear_summary.csv into out; returns summary rows."""
     os.makedirs(out, exist_ok=True)
-    mesh, sums, duration, used = accumulate(run, None, t0, t1, progress)
+    in_run = from_run_table(run) if t0 <= 0.0 and not np.isfinite(t1) else None
+    if in_run is not None:
+        mesh, sums, duration = in_run
+        used, source = -1, "in-run sums (RUN/wall_wear.csv, every DEM step)"
+    else:
+        mesh, sums, duration, used = accumulate(run, None, t0, t1, progress)
+        source = "contact frames (sampled at the outputs)"
     ir.write_csv(os.path.join(out, "wear.csv"), COLUMNS, table(mesh, sums, duration))
     write_vtp(os.path.join(out, "wear.vtp"), mesh, sums, duration)
     plot(os.path.join(out, "wear.png"), mesh, sums)
@@ -223,7 +258,8 @@ def write(run, out, t0=0.0, t1=math.inf, progress=True):
     shear = sums["shear"] / A
     k = np.unravel_index(np.argmax(shear), shear.shape)
     summary = [
-        ("wear_frames", used, "-", "contact frames with wall contacts used"),
+        ("wear_source", source, "-", "where the sums come from"),
+        ("wear_frames", used, "-", "contact frames with wall contacts used (-1: in-run sums)"),
         ("wear_duration", duration, "s", "time the sampled rates cover"),
         ("wear_shear_work_total", float(sums["shear"].sum()), "J", "sum over the wall of the friction work"),
         ("wear_impact_energy_total", float(sums["impact"].sum()), "J", "sum over the wall of the normal work on approach"),

@@ -95,6 +95,27 @@ class FixtureTest(unittest.TestCase):
         with open(os.path.join(out, "wear.csv")) as f:
             self.assertEqual(len(list(csv.reader(f))), mesh.area.size + 1)
 
+    def test_wear_from_the_in_run_table(self):
+        """RUN/wall_wear.csv (the program's accumulator, src/dem/wall_wear.hpp) is used as is."""
+        run_copy = os.path.join(self.tmp, "run_inrun")
+        shutil.copytree(self.path, run_copy)
+        run = ibdem.Run(run_copy)
+        mesh = wear.WallMesh(run.pipe)
+        ns, nt = mesh.shape
+        with open(os.path.join(run_copy, "wall_wear.csv"), "w") as f:
+            f.write(",".join(wear.IN_RUN_COLUMNS) + "\n")
+            for i in range(ns):
+                for j in range(nt):
+                    shear = 1e-3 if (i, j) == (3, 5) else 0.0
+                    f.write(f"{i},{j},{mesh.s_edges[i]!r},{mesh.s_edges[i + 1]!r},{10 * j},{10 * j + 10},"
+                            f"{mesh.area[i, j]!r},0,{shear!r},0,0,2.5\n")
+        out = os.path.join(self.tmp, "wear_inrun")
+        summary = {q: v for q, v, _, _ in wear.write(run, out, progress=False)}
+        self.assertIn("in-run", summary["wear_source"])
+        self.assertEqual(summary["wear_shear_work_total"], 1e-3)
+        self.assertEqual(summary["wear_max_theta"], 55.0)
+        self.assertEqual(summary["wear_duration"], 2.5)
+
     # --- report: the page holds the frames, the series and the sections --------------------
     def test_report(self):
         run_copy = os.path.join(self.tmp, "run_report")
