@@ -19,6 +19,9 @@ import sys
 
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from ibdem.reader import read_csv_table  # noqa: E402
+
 L_CENTRELINE = 0.0635 + 0.5 * math.pi * 0.0254 + 0.127  # m (DESIGN §2)
 D = 0.0254
 MU = 1.0e-3
@@ -26,9 +29,7 @@ RHO = 1000.0
 
 
 def read_series(path):
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
-    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
+    return read_csv_table(path)  # the package's reader (python/ibdem)
 
 
 def main(argv):

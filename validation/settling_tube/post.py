@@ -39,6 +39,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 import docs_gen as dg  # noqa: E402
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
 from ibdem.provenance import cpu_model, machine_with_host  # noqa: E402
+from ibdem.reader import read_csv_table  # noqa: E402
 
 import matplotlib
 
@@ -123,9 +124,7 @@ def rz_exponents(re_t, ar, lam):
 
 # ----------------------------------------------------------------------------- reading
 def read_series(path):
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
-    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
+    return read_csv_table(path)  # the package's reader (python/ibdem)
 
 
 def read_kv(path):

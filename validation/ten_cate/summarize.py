@@ -39,6 +39,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 import docs_gen as dg  # noqa: E402
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
 from ibdem.provenance import cpu_model, machine_with_host  # noqa: E402
+from ibdem.reader import read_csv_table  # noqa: E402
 
 CASES = ["E1", "E2", "E3", "E4"]
 NS = [6.0, 4.5, 3.0]  # h1 (finest), h2, h3
@@ -55,13 +56,7 @@ def read_kv(path):
 
 
 def read_series(path):
-    with open(path) as f:
-        r = csv.DictReader(f)
-        cols = {k: [] for k in r.fieldnames}
-        for row in r:
-            for k in r.fieldnames:
-                cols[k].append(float(row[k]))
-    return {k: np.array(v) for k, v in cols.items()}
+    return read_csv_table(path)  # the package's reader (python/ibdem)
 
 
 def read_table(path):
