@@ -311,5 +311,17 @@ def water_gradient(table, U):
     return float(a * U + b * U ** 2)
 
 
+DEFINITIONS = {
+    "holdup": "time-mean volume of the grains whose centre is in the section / (A L), A = pi D^2/4",
+    "u_grain": "volume-weighted mean axial grain velocity v.t(s)",
+    "u_liquid": "in-situ liquid velocity (U - H u_grain) / (1 - H)",
+    "slip_ratio": "u_liquid / u_grain (1: no slip; > 1: the grains lag)",
+    "dpdl_mixture": "drop of the section-mean time-mean pressure per metre of centreline, with grains",
+    "dpdl_water": "the same for the water alone (water_reference says from what)",
+    "excess": "dpdl_mixture - dpdl_water",
+    "i_mixture": "dpdl_mixture / (rho_f g): metres of water per metre of pipe",
+    "weight_gradient": "H (rho_s - rho_f) g |t_z|: the cost of carrying the submerged weight up the section",
+}
+
 STUDY_COLUMNS = ["run", "U", "requested_rate", "inserted_rate", "holdup", "dpdl_mixture",
                  "dpdl_water", "excess", "ratio", "i_mixture", "t_start", "t_end"]

@@ -310,6 +310,9 @@ def build(run_dir, out=None, exe=None, engineering=True, wear=True, progress=Tru
                      "holdup, mean axial grain and liquid velocities, slip ratio, hydraulic "
                      "gradient with grains and of the water alone, its excess; window "
                      f"{esc(eng_rows[0][eng.COLUMNS.index('window')])}.</p>" + _table(rows, hdr))
+        parts.append("<details><summary>definitions and units</summary>" +
+                     _table([(k, eng.UNITS.get(k, "-"), d) for k, d in eng.DEFINITIONS.items()],
+                            ["column", "unit", "definition"]) + "</details>")
         png = os.path.join(adir, "engineering.png")
         if os.path.exists(png):
             parts.append(f"<figure><img src='{_img(png)}' alt='engineering'><figcaption>holdup per "
