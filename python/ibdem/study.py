@@ -47,6 +47,7 @@ def write_gradient_study(run_dirs, out, water_specs=(), window_from=0.5):
     length = reader.Run(runs[0]).pipe.length
     table = water_table(water_specs, length)
     rows = engineering.study(runs, table, window_from)
+    rows.sort(key=lambda r: (r["U"], r["inserted_rate"]))  # by U, then Gamma: the dependence
     reader.write_csv(os.path.join(out, "gradient_study.csv"), engineering.STUDY_COLUMNS,
                      [[r[c] for c in engineering.STUDY_COLUMNS] for r in rows])
     plot(rows, os.path.join(out, "gradient_study.png"))
