@@ -91,6 +91,10 @@ Simulation::Simulation(const io::Case& c, fs::path out, Log& log)
   }
   if (c.coupling.mode != io::CouplingMode::fluid && c.insertion.rate > 0.0)
     inserter_ = std::make_unique<dem::Inserter>(c.insertion, c.inlet.velocity_at(0.0));
+  // The DEM phase's hooks: insert the grains due before each DEM step, remove (and record) the
+  // grains that left through the outlet or back through the inlet after it.
+  if (inserter_) dem_hooks_.before_step = [this](dem::DemSystem& d) { inserter_->insert_due(d); };
+  dem_hooks_.after_step = [this](dem::DemSystem& d) { d.remove_exited(exits_); };
   fs::create_directories(out_);
   fs::create_directories(out_ / "vtk");
   if (c.coupling.mode != io::CouplingMode::fluid) fs::create_directories(out_ / "dump");
@@ -520,33 +524,19 @@ void Simulation::advance_fluid() {
   }
 }
 
-// One fluid solver step of at most dt_max; with the resolved coupling, the coupled step and the
-// DEM sub-steps that follow it (paper §2.1, i-vii).
+// One fluid solver step of at most dt_max; with the resolved coupling, the coupled step
+// (coupling/dem_coupling.hpp, paper §2.1 i-vii) with insertion and removal as the hooks of its
+// DEM phase.
 const fluid::StepReport& Simulation::solver_step(double dt_max) {
   if (!coupling_) return fluid_->step(dt_max);
-  coupling::bodies_from(dem_->particles(), bodies_);
-  coupling::hold_forces(coupling_->step(bodies_, dt_max), dem_->particles());
-  const coupling::CouplingTimings& t = coupling_->last_timings();
-  times_.fluid += t.fluid;
-  times_.ib += t.fractions + t.forcing;
-  const fluid::StepReport& r = fluid_->last_report();
-  const auto t0 = std::chrono::steady_clock::now();
-  dem_substeps(r.dt);
-  dem_->set_time(fluid_->time());  // removes the round-off of the sum of the sub-steps
-  times_.dem += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  coupling::CoupledStepTimings t;
+  coupling::advance_coupled(*coupling_, *dem_, case_.time.dem_substeps, bodies_, &t, dt_max,
+                            dem_hooks_);
+  times_.fluid += t.coupling.fluid;
+  times_.ib += t.coupling.fractions + t.coupling.forcing;
+  times_.dem += t.dem;
   ++times_.steps;
-  return r;
-}
-
-// dem_substeps DEM steps covering dt, each with insertion and removal.
-void Simulation::dem_substeps(double dt) {
-  const int sub = case_.time.dem_substeps;
-  const double h = dt / sub;
-  for (int k = 0; k < sub; ++k) {
-    if (inserter_) inserter_->insert_due(*dem_);
-    dem_->step(h);
-    dem_->remove_exited(exits_);
-  }
+  return fluid_->last_report();
 }
 
 void Simulation::write_fluid_images() {
@@ -593,8 +583,9 @@ bool Simulation::run() {
     if (fluid_) {
       advance_fluid();  // with the resolved coupling: the coupled steps and their DEM sub-steps
     } else {
-      // 2. DEM sub-steps with insertion and removal.
-      dem_substeps(dt_f);
+      // 2. the DEM phase alone, with insertion and removal.
+      coupling::dem_phase(*dem_, dt_f, case_.time.dem_substeps,
+                          static_cast<double>(fluid_step_ + 1) * dt_f, dem_hooks_);
     }
     ++fluid_step_;
     if (fluid_ && fluid_step_ >= average_first_step_) averages_->accumulate(*fluid_);

@@ -1,17 +1,12 @@
 #pragma once
-// Simulation: the time-step driver of `ibdem run` (paper §2.1, steps i–vii, once the fluid is
-// coupled). Per fluid step of dt_f:
-//   1. the fluid (coupling.mode = "fluid": the single-phase solver over the pipe, no grains):
-//      one FluidSolver step of dt_f ("fixed"), or sub-steps that land on t + dt_f
-//      ("adaptive"); then one sample of the time averages (from output.average_start).
-//      coupling.mode = "resolved": each fluid (sub-)step is a coupled step
-//      (coupling/resolved_coupling.hpp): the grains' solid fractions, the fluid predictor, direct
-//      forcing, projection, the hydrodynamic force and torque on each grain, held on it over the
-//      step's dem_substeps DEM steps, each with insertion and removal as in "none";
-//      coupling.mode = "none" runs the DEM alone under gravity and buoyancy (DESIGN §1)
-//   2. coupling.mode = "none": dem_substeps DEM steps of dt_f / dem_substeps, each: insert the
-//      grains due, advance the DEM (velocity Verlet), remove the grains past the outlet or back
-//      through the inlet
+// Simulation: the time loop of `ibdem run`. Per fluid step of dt_f:
+//   1. coupling.mode = "fluid": one FluidSolver step of dt_f ("fixed"), or sub-steps that land
+//      on t + dt_f ("adaptive"); coupling.mode = "resolved": each of those (sub-)steps is the
+//      coupled step coupling::advance_coupled (coupling/dem_coupling.hpp, paper §2.1 i-vii),
+//      whose DEM phase inserts the grains due before and removes the grains that left after
+//      each DEM step (its hooks); then one sample of the time averages;
+//   2. coupling.mode = "none": the DEM phase alone (coupling::dem_phase, the same hooks) under
+//      gravity and buoyancy (DESIGN §1);
 //   3. every output.every: one row of series.csv, particles and contacts as VTK (+ .pvd series),
 //      a LAMMPS dump frame; every output.fluid_every: the fluid as VTK images (whole box, plane
 //      y = 0, time averages); every output.checkpoint_every: a checkpoint
@@ -79,7 +74,6 @@ class Simulation {
   void record_exits();
   void advance_fluid();
   const fluid::StepReport& solver_step(double dt_max);
-  void dem_substeps(double dt);
   void write_fluid_images();
   void write_fluid_means();
 
@@ -113,6 +107,7 @@ class Simulation {
   // The resolved coupling (coupling.mode = "resolved").
   std::unique_ptr<coupling::ResolvedCoupling> coupling_;
   std::vector<coupling::Body> bodies_;  // scratch
+  coupling::DemPhaseHooks dem_hooks_;   // insertion and removal around each DEM step
   struct StepTimes {
     double fluid = 0.0, ib = 0.0, dem = 0.0;  // wall s since the last output
     std::uint64_t steps = 0;
