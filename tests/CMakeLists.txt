@@ -48,6 +48,9 @@ if(TARGET ibdem)
   add_test(NAME Pinned.ThreeShortCasesBitIdentical
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/pinned/pinned_outputs.sh $<TARGET_FILE:ibdem> ${CMAKE_SOURCE_DIR})
   set_tests_properties(Pinned.ThreeShortCasesBitIdentical PROPERTIES LABELS regression TIMEOUT 600)
+  add_test(NAME Outputs.ReportParaViewStateAndWallWear
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/outputs/report_and_state.sh $<TARGET_FILE:ibdem> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(Outputs.ReportParaViewStateAndWallWear PROPERTIES LABELS regression TIMEOUT 300)
   add_test(NAME Cli.EveryShippedCasePassesCheck
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/cli/check_all_cases.sh $<TARGET_FILE:ibdem> ${CMAKE_SOURCE_DIR})
   set_tests_properties(Cli.EveryShippedCasePassesCheck PROPERTIES LABELS regression TIMEOUT 300)

@@ -6,5 +6,7 @@ if(NOT sources OR NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 endif()
 add_library(ibdem_app ${sources})
 target_link_libraries(ibdem_app PUBLIC ibdem_io)
+# The Python package of the post-processing sub-commands (app/python_tools.hpp).
+target_compile_definitions(ibdem_app PRIVATE IBDEM_PYTHON_DIR="${CMAKE_SOURCE_DIR}/python")
 add_executable(ibdem main.cpp)
 target_link_libraries(ibdem PRIVATE ibdem_app)

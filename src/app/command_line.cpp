@@ -52,6 +52,14 @@ std::variant<Invocation, int> parse_command_line(int argc, const char* const* ar
   show_cmd->add_option("--set", inv.overrides, "Override a case key: key=value (repeatable)");
   show_cmd->add_flag("--doc", inv.doc, "Print the case-file reference (docs/case-file.md)");
 
+  auto* report_cmd = app.add_subcommand(
+      "report", "Write RUN/report.html: the case, headline numbers, figures, a 3-D view");
+  report_cmd->add_option("run", inv.case_path, "Output folder of a run")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  report_cmd->add_option("--out", inv.report_out, "The page (default: RUN/report.html)");
+  report_cmd->add_flag("--analyze", inv.analyze, "Run the analyses first if they are missing");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -63,6 +71,8 @@ std::variant<Invocation, int> parse_command_line(int argc, const char* const* ar
     for (int i = 0; i < argc; ++i) run.command_line += (i ? " " : "") + std::string(argv[i]);
   } else if (*check_cmd) {
     inv.command = Invocation::Command::check;
+  } else if (*report_cmd) {
+    inv.command = Invocation::Command::report;
   } else {
     inv.command = Invocation::Command::show_config;
   }
@@ -81,6 +91,8 @@ int run_program(int argc, const char* const* argv) {
         return check_file_command(inv.case_path, inv.overrides, std::cout);
       case Invocation::Command::show_config:
         return show_config_command(inv.case_path, inv.overrides, inv.doc, std::cout);
+      case Invocation::Command::report:
+        return report_command(inv.case_path, inv.report_out, inv.analyze);
     }
   } catch (const InputError& e) {
     std::cerr << "ibdem: error in the case: " << e.what() << "\n";

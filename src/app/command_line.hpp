@@ -13,12 +13,14 @@
 namespace ibdem::app {
 
 struct Invocation {
-  enum class Command { run, check, show_config };
+  enum class Command { run, check, show_config, report };
   Command command = Command::check;
-  RunOptions run;                      // Command::run
-  std::string case_path;               // check, show_config ("" for show-config: the defaults)
+  RunOptions run;         // Command::run
+  std::string case_path;  // check, show_config ("" for show-config: the defaults); report: RUN
   std::vector<std::string> overrides;  // check, show_config
   bool doc = false;                    // show-config --doc
+  std::string report_out;              // report --out ("": RUN/report.html)
+  bool analyze = false;                // report --analyze
 };
 
 /// Parse argv (argv[0] is the program). Returns the invocation, or the exit code when parsing

@@ -12,6 +12,7 @@
 #include "app/exit_codes.hpp"
 #include "app/preflight.hpp"
 #include "app/provenance.hpp"
+#include "app/python_tools.hpp"
 #include "app/run_folder.hpp"
 #include "app/simulation.hpp"
 #include "app/start_source.hpp"
@@ -130,6 +131,12 @@ int run_command(const RunOptions& o) {
     record_provenance(
         out, make_provenance(o.case_path, case_text, omp_get_max_threads(), o.command_line),
         restart, sim->time());
+    // The ParaView state that opens the grains, the contacts and the y = 0 slice in one step
+    // (RUN/open_in_paraview.py, python/ibdem/paraview.py); post-processing: a failure is a
+    // warning, not the run's end.
+    if (run_python_module({"paraview-state", out.string()}, true) != 0)
+      log.warn("could not write " + (out / "open_in_paraview.py").string() +
+               " (python3 -m ibdem paraview-state; the package at " + python_package_dir() + ")");
     std::signal(SIGINT, on_stop_signal);
     std::signal(SIGTERM, on_stop_signal);
     const bool finished = sim->run();
@@ -154,6 +161,17 @@ int run_command(const RunOptions& o) {
               (last == "none" ? "" : "; continue with --restart " + out.string()));
     throw;
   }
+}
+
+int report_command(const std::string& run_dir, const std::string& out, bool analyze) {
+  std::vector<std::string> args = {"report", run_dir};
+  if (!out.empty()) args.insert(args.end(), {"--out", out});
+  if (analyze) args.push_back("--analyze");
+  const int rc = run_python_module(args);
+  if (rc == 127)
+    throw Error("ibdem report: cannot start /usr/bin/python3 -m ibdem (the package at " +
+                python_package_dir() + "; set IBDEM_PYTHON_PATH and IBDEM_PYTHON)");
+  return rc == 0 ? kExitOk : kExitError;
 }
 
 int check_file_command(const std::string& path, const std::vector<std::string>& overrides,

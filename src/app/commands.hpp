@@ -22,6 +22,9 @@ int run_command(const RunOptions& options);
 /// `ibdem check`: validate and print derived numbers.
 int check_file_command(const std::string& case_path, const std::vector<std::string>& overrides,
                        std::ostream& out);
+/// `ibdem report RUN`: RUN/report.html (or `out`) by the Python package (python3 -m ibdem
+/// report); returns its exit status (kExitError if it cannot be started).
+int report_command(const std::string& run_dir, const std::string& out, bool analyze);
 /// `ibdem show-config`: the resolved case as TOML, or (doc) the case-file reference.
 int show_config_command(const std::string& case_path, const std::vector<std::string>& overrides,
                         bool doc, std::ostream& out);

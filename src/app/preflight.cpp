@@ -105,9 +105,68 @@ MemoryLimit available_memory() {
   return m;
 }
 
+namespace {
+
+// The measured stability range (docs/validation/stability.md, validation/stability/run.sh: the
+// paper's elbow, 400 fluid steps from rest). Per cell Peclet number Pe_h = U h / nu, the largest
+// fixed-step Courant number C = 2 U dt / h at which the fluid stayed finite (the next value of
+// the scan, 0.1 higher, blew up). The AB2 step of the central advection is weakly unstable
+// without viscosity, so the stable C falls as Pe_h grows. A case between two rows takes the row
+// of the next larger Pe_h (the stricter one).
+struct StableCourant {
+  double peclet;
+  double courant;
+};
+constexpr StableCourant kFluidStable[] = {{1e2, 0.4}, {1e3, 0.3}, {1e4, 0.3}, {1e6, 0.3}};
+// The largest Pe_h at which the adaptive step (fluid.cfl = 0.3) was measured stable.
+constexpr double kAdaptiveStablePeclet = 1e6;
+// The lightest grains measured stable in the paper's Case II (rho_s / rho_f), with the
+// defaults; below it the explicit coupling's added-mass instability (Uhlmann 2005) sets in.
+constexpr double kLightestStableDensityRatio = 0.5;
+
+}  // namespace
+
 std::vector<std::string> stability_warnings(const io::Case& c) {
   std::vector<std::string> w;
-  (void)c;
+  if (!io::solves_fluid(c)) return w;
+  const double u = c.inlet.max_velocity(), h = io::cell_size(c);
+  const double nu = c.fluid.viscosity / c.fluid.density;
+  const double pe = u * h / nu;
+  const double courant = 2.0 * u * c.time.fluid_step / h;
+  const auto& largest = kFluidStable[std::size(kFluidStable) - 1];
+  if (c.fluid.step_control == io::FluidStepControl::fixed) {
+    const StableCourant* row = nullptr;
+    for (const auto& r : kFluidStable)
+      if (pe <= r.peclet) {
+        row = &r;
+        break;
+      }
+    if (!row)
+      w.push_back(
+          "the cell Peclet number U h / nu = " + sig(pe) +
+          " is beyond the measured range of the fluid step (Pe_h <= " + sig(largest.peclet) +
+          "): the central advection may blow up; use smaller cells (grid.cell_size) or "
+          "fluid.step_control = \"adaptive\"");
+    else if (courant > row->courant)
+      w.push_back("the fixed fluid step's Courant number 2 U dt / h = " + sig(courant) +
+                  " is above " + sig(row->courant) +
+                  ", the largest measured stable at cell Peclet numbers U h / nu up to " +
+                  sig(row->peclet) + " (this case: " + sig(pe) +
+                  "); the fluid may blow up within a few hundred steps; use time.fluid_step <= " +
+                  sig(row->courant * h / (2.0 * u)) + " s or fluid.step_control = \"adaptive\"");
+  } else if (pe > kAdaptiveStablePeclet) {
+    w.push_back("the cell Peclet number U h / nu = " + sig(pe) +
+                " is beyond the range the adaptive fluid step was measured stable in (Pe_h <= " +
+                sig(kAdaptiveStablePeclet) + "); use smaller cells (grid.cell_size)");
+  }
+  const double ratio = c.particles.density / c.fluid.density;
+  if (c.coupling.mode == io::CouplingMode::resolved && ratio < kLightestStableDensityRatio)
+    w.push_back("grains of rho_s / rho_f = " + sig(ratio) + " are lighter than " +
+                sig(kLightestStableDensityRatio) +
+                ", the lightest measured stable with the resolved coupling (its explicit "
+                "coupling is unstable for light grains: added mass, Uhlmann 2005); expect the "
+                "run to blow up within a few hundred steps; neither coupling.internal_fluid = "
+                "false nor a smaller time.fluid_step was measured to help");
   return w;
 }
 

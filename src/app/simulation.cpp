@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "fluid/resample.hpp"
 #include "io/checkpoint/archive.hpp"
@@ -93,8 +94,16 @@ Simulation::Simulation(const io::Case& c, fs::path out, Log& log)
     inserter_ = std::make_unique<dem::Inserter>(c.insertion, c.inlet.velocity_at(0.0));
   // The DEM phase's hooks: insert the grains due before each DEM step, remove (and record) the
   // grains that left through the outlet or back through the inlet after it.
-  if (inserter_) dem_hooks_.before_step = [this](dem::DemSystem& d) { inserter_->insert_due(d); };
-  dem_hooks_.after_step = [this](dem::DemSystem& d) { d.remove_exited(exits_); };
+  // With a pipe, the wall wear is summed over every DEM step first (dem/wall_wear.hpp), from
+  // the contacts of the step's force evaluation, before any grain is removed.
+  if (inserter_)
+    dem_hooks_.before_step = [this](dem::DemSystem& d, double) { inserter_->insert_due(d); };
+  if (c.coupling.mode != io::CouplingMode::fluid && dem_->pipe())
+    wear_ = std::make_unique<dem::WallWear>(*dem_->pipe());
+  dem_hooks_.after_step = [this](dem::DemSystem& d, double h) {
+    if (wear_) wear_->accumulate(d, h);
+    d.remove_exited(exits_);
+  };
   fs::create_directories(out_);
   fs::create_directories(out_ / "vtk");
   if (c.coupling.mode != io::CouplingMode::fluid) fs::create_directories(out_ / "dump");
@@ -180,6 +189,14 @@ void Simulation::write_checkpoint() {
     for_each_particle_array(s.particles, [&](const char* name, auto& v) { ar.write(name, v); });
     ar.write("dem.pairs", s.pairs);
     if (inserter_) ar.write_value("insertion.state", inserter_->state());
+    if (wear_) {
+      const dem::WallWear::State w = wear_->state();
+      ar.write("wear.impact", w.impact);
+      ar.write("wear.shear", w.shear);
+      ar.write("wear.archard", w.archard);
+      ar.write("wear.contact_time", w.contact_time);
+      ar.write_value("wear.duration", w.duration);
+    }
     if (fluid_) {
       const fluid::FluidState f = fluid_->state();
       for (int c = 0; c < 3; ++c) {
@@ -271,6 +288,18 @@ void Simulation::restore(const fs::path& state_file) {
   exited_outlet_ = ar.read_value<std::uint64_t>("sim.exited_outlet");
   exited_inlet_ = ar.read_value<std::uint64_t>("sim.exited_inlet");
   restore_grains(ar);
+  if (wear_) {
+    if (ar.has("wear.impact")) {
+      wear_->set_state({ar.read<double>("wear.impact"), ar.read<double>("wear.shear"),
+                        ar.read<double>("wear.archard"), ar.read<double>("wear.contact_time"),
+                        ar.read_value<double>("wear.duration")});
+    } else {
+      log_.warn(
+          "the checkpoint holds no wall-wear sums (written before they existed): "
+          "wall_wear.csv counts from t = " +
+          io::format_number(t_restart) + " s");
+    }
+  }
   if (fluid_) {
     fluid::FluidState f;
     for (int c = 0; c < 3; ++c) {
@@ -409,6 +438,7 @@ void Simulation::write_output() {
   row.insert(row.end(), fluid_cols.begin() + 1, fluid_cols.end());
   series_->append(row);
   if (case_.coupling.mode == io::CouplingMode::fluid) return;  // no grains: no particle files
+  if (wear_) write_wall_wear();
 
   const auto step = static_cast<std::int64_t>(fluid_step_);
   char name[64];
@@ -480,6 +510,26 @@ void Simulation::write_output() {
                io::Column("tfluid", std::span<const Vec3>(p.external_torque))};
     io::write_lammps_dump(io::lammps_dump_path(out_ / "dump", "particles", step), f);
   }
+}
+
+// The wall-wear sums per wall element so far (docs/outputs.md, wall_wear.csv), whole.
+void Simulation::write_wall_wear() const {
+  const dem::WallWear& w = *wear_;
+  constexpr double deg = 180.0 / 3.14159265358979323846;
+  std::string text =
+      "i_s,i_theta,s0,s1,theta0_deg,theta1_deg,area,impact,shear,archard,contact_time,duration\n";
+  char line[400];
+  for (int i = 0; i < w.n_s(); ++i)
+    for (int j = 0; j < w.n_theta(); ++j) {
+      const std::size_t k = w.index(i, j);
+      std::snprintf(line, sizeof line,
+                    "%d,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", i, j,
+                    w.s_edge(i), w.s_edge(i + 1), w.theta_edge(j) * deg, w.theta_edge(j + 1) * deg,
+                    w.area()[k], w.impact()[k], w.shear()[k], w.archard()[k], w.contact_time()[k],
+                    w.duration());
+      text += line;
+    }
+  write_file_atomically(out_ / "wall_wear.csv", text);
 }
 
 // --- the fluid ---------------------------------------------------------------------------------

@@ -24,6 +24,7 @@
 #include "coupling/dem_coupling.hpp"
 #include "dem/dem_system.hpp"
 #include "dem/insertion/inserter.hpp"
+#include "dem/wall_wear.hpp"
 #include "fluid/fluid_solver.hpp"
 #include "fluid/pipe_grid.hpp"
 #include "io/checkpoint/archive.hpp"
@@ -72,6 +73,7 @@ class Simulation {
   /// The DEM state and the insertion sequence of a checkpoint (restore and start_from).
   void restore_grains(const io::ArchiveReader& ar);
   void record_exits();
+  void write_wall_wear() const;
   void advance_fluid();
   const fluid::StepReport& solver_step(double dt_max);
   void write_fluid_images();
@@ -106,8 +108,9 @@ class Simulation {
 
   // The resolved coupling (coupling.mode = "resolved").
   std::unique_ptr<coupling::ResolvedCoupling> coupling_;
-  std::vector<coupling::Body> bodies_;  // scratch
-  coupling::DemPhaseHooks dem_hooks_;   // insertion and removal around each DEM step
+  std::vector<coupling::Body> bodies_;   // scratch
+  coupling::DemPhaseHooks dem_hooks_;    // insertion and removal around each DEM step
+  std::unique_ptr<dem::WallWear> wear_;  // the wall-wear sums (grains in a pipe)
   struct StepTimes {
     double fluid = 0.0, ib = 0.0, dem = 0.0;  // wall s since the last output
     std::uint64_t steps = 0;

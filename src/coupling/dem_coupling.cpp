@@ -28,9 +28,9 @@ void dem_phase(dem::DemSystem& dem, double dt, int substeps, double t_end,
   if (substeps < 1) throw Error("dem_phase: substeps must be >= 1");
   const double h = dt / substeps;
   for (int s = 0; s < substeps; ++s) {
-    if (hooks.before_step) hooks.before_step(dem);
+    if (hooks.before_step) hooks.before_step(dem, h);
     dem.step(h);
-    if (hooks.after_step) hooks.after_step(dem);
+    if (hooks.after_step) hooks.after_step(dem, h);
   }
   dem.set_time(t_end);
 }

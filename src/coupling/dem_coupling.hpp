@@ -36,8 +36,9 @@ void hold_forces(std::span<const ForceTorque> f, dem::Particles& p);
 
 /// What the DEM phase does around each DEM step besides the step itself (either may be empty).
 struct DemPhaseHooks {
-  std::function<void(dem::DemSystem&)> before_step;  // e.g. insert the grains due
-  std::function<void(dem::DemSystem&)> after_step;   // e.g. remove the grains that left
+  // Each is called with the DEM and the DEM step h (s).
+  std::function<void(dem::DemSystem&, double)> before_step;  // e.g. insert the grains due
+  std::function<void(dem::DemSystem&, double)> after_step;   // e.g. remove the grains that left
 };
 
 /// Step (vii) alone: `substeps` DEM steps of dt / substeps, each wrapped by the hooks; then the

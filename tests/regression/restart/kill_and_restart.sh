@@ -34,7 +34,7 @@ echo "killed after checkpoint $(cat "$work/b/checkpoints/latest")"
 
 fail=0
 final=$(cat "$work/a/checkpoints/latest")
-for f in "checkpoints/$final/state.bin" series.csv exits.csv particles.pvd contacts.pvd \
+for f in "checkpoints/$final/state.bin" series.csv exits.csv wall_wear.csv particles.pvd contacts.pvd \
          "vtk/$(ls "$work/a/vtk" | grep particles | tail -n 1)"; do
   if cmp -s "$work/a/$f" "$work/b/$f"; then echo "identical: $f"; else echo "DIFFERENT: $f"; fail=1; fi
 done
