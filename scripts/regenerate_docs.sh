@@ -39,6 +39,8 @@ step "docs/elbow-study.md (from docs/elbow-study/runs/)"
 quiet $py scripts/report_elbow_study.py --stored --doc docs/elbow-study.md
 step "docs/engineering/gradient_study.md (from docs/elbow-study/runs/, docs/validation/elbow_flow/)"
 quiet env PYTHONPATH=python $py -m ibdem.study --docs docs/engineering
+step "docs/validation/stability.md (from docs/validation/stability.csv)"
+quiet $py validation/stability/summarize.py --stored docs/validation/stability.csv
 step "docs/bench/tables.md (from docs/bench/*.csv)"
 quiet $py scripts/bench_tables.py --bench docs/bench
 exe=${IBDEM_EXE:-build/src/app/ibdem}

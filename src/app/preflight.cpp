@@ -111,18 +111,19 @@ namespace {
 // paper's elbow, 400 fluid steps from rest). Per cell Peclet number Pe_h = U h / nu, the largest
 // fixed-step Courant number C = 2 U dt / h at which the fluid stayed finite (the next value of
 // the scan, 0.1 higher, blew up). The AB2 step of the central advection is weakly unstable
-// without viscosity, so the stable C falls as Pe_h grows. A case between two rows takes the row
-// of the next larger Pe_h (the stricter one).
+// without viscosity, so the stable C falls as Pe_h grows. A case between two rows takes the
+// smaller of their values; below the first row, the first row's.
 struct StableCourant {
   double peclet;
   double courant;
 };
-constexpr StableCourant kFluidStable[] = {{1e2, 0.4}, {1e3, 0.3}, {1e4, 0.3}, {1e6, 0.3}};
-// The largest Pe_h at which the adaptive step (fluid.cfl = 0.3) was measured stable.
+constexpr StableCourant kFluidStable[] = {{1e2, 0.4}, {1e3, 0.3}, {1e4, 0.3}, {1e6, 0.4}};
+// The largest Pe_h at which the adaptive step (fluid.cfl = 0.3) was measured stable (all rows).
 constexpr double kAdaptiveStablePeclet = 1e6;
-// The lightest grains measured stable in the paper's Case II (rho_s / rho_f), with the
-// defaults; below it the explicit coupling's added-mass instability (Uhlmann 2005) sets in.
-constexpr double kLightestStableDensityRatio = 0.5;
+// The lightest grains measured stable in the paper's Case II (rho_s / rho_f; 0.1 blew up within
+// 16 steps, also with the internal-fluid term off and with half the fluid step): the explicit
+// coupling's added-mass instability (Uhlmann 2005; Kempe & Froehlich 2012) below it.
+constexpr double kLightestStableDensityRatio = 0.3;
 
 }  // namespace
 
@@ -136,9 +137,11 @@ std::vector<std::string> stability_warnings(const io::Case& c) {
   const auto& largest = kFluidStable[std::size(kFluidStable) - 1];
   if (c.fluid.step_control == io::FluidStepControl::fixed) {
     const StableCourant* row = nullptr;
-    for (const auto& r : kFluidStable)
-      if (pe <= r.peclet) {
-        row = &r;
+    double limit = 0.0;
+    for (std::size_t k = 0; k < std::size(kFluidStable); ++k)
+      if (pe <= kFluidStable[k].peclet) {
+        row = &kFluidStable[k];
+        limit = k > 0 ? std::min(row->courant, kFluidStable[k - 1].courant) : row->courant;
         break;
       }
     if (!row)
@@ -147,13 +150,13 @@ std::vector<std::string> stability_warnings(const io::Case& c) {
           " is beyond the measured range of the fluid step (Pe_h <= " + sig(largest.peclet) +
           "): the central advection may blow up; use smaller cells (grid.cell_size) or "
           "fluid.step_control = \"adaptive\"");
-    else if (courant > row->courant)
+    else if (courant > limit)
       w.push_back("the fixed fluid step's Courant number 2 U dt / h = " + sig(courant) +
-                  " is above " + sig(row->courant) +
-                  ", the largest measured stable at cell Peclet numbers U h / nu up to " +
-                  sig(row->peclet) + " (this case: " + sig(pe) +
-                  "); the fluid may blow up within a few hundred steps; use time.fluid_step <= " +
-                  sig(row->courant * h / (2.0 * u)) + " s or fluid.step_control = \"adaptive\"");
+                  " is above " + sig(limit) +
+                  ", the largest measured stable at this cell Peclet number U h / nu = " + sig(pe) +
+                  "; the fluid may blow up within a few hundred steps; use "
+                  "time.fluid_step <= " +
+                  sig(limit * h / (2.0 * u)) + " s or fluid.step_control = \"adaptive\"");
   } else if (pe > kAdaptiveStablePeclet) {
     w.push_back("the cell Peclet number U h / nu = " + sig(pe) +
                 " is beyond the range the adaptive fluid step was measured stable in (Pe_h <= " +

@@ -76,9 +76,15 @@ def page(rows, csv_name):
             "|---|" + "---|" * len(cos)]
     for pe in pes:
         out.append(f"| {pe:g} | " + " | ".join(mark(cell.get((pe, c))) for c in cos) + " |")
-    out += ["", "The AB2 step of the skew-symmetric central advection is weakly unstable without "
-            "viscosity (its stability region holds no part of the imaginary axis but the origin), "
-            "so the largest stable Courant number falls as Pe_h grows.", ""]
+    best = []
+    for pe in pes:
+        ok = [float(c) for c in cos[:-1] if cell.get((pe, c)) and int(cell[(pe, c)]["stable"])]
+        best.append(f"{max(ok):g} at Pe_h = {pe:g}" if ok else f"none at Pe_h = {pe:g}")
+    out += ["", "The largest fixed-step Courant number that stayed stable: " + ", ".join(best) +
+            ". The AB2 step of the skew-symmetric central advection is weakly unstable without "
+            "viscosity (its stability region holds no part of the imaginary axis but the origin): "
+            "over a longer run the blow-up can come later at a Courant number that passed these "
+            "400 steps, so `ibdem check` takes, between two rows, the smaller of their values.", ""]
     out += ["## The coupling: light grains", "",
             "The paper's Case II (6 cells per diameter, dt = 1 ms), 300 fluid steps (0.3 s) from "
             "the empty pipe, with lighter grains.", "",
