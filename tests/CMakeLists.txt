@@ -31,45 +31,29 @@ foreach(layer_dir ${layers})
   endforeach()
 endforeach()
 
-# Shell-driven regression tests of the whole program.
+# Shell-driven regression tests of the whole program: ibdem_program_test(NAME SCRIPT [SOURCE])
+# runs regression/SCRIPT with the program (and, with SOURCE, the source tree) as arguments.
+function(ibdem_program_test name script)
+  set(args $<TARGET_FILE:ibdem>)
+  if(ARGN)
+    list(APPEND args ${CMAKE_SOURCE_DIR})
+  endif()
+  add_test(NAME ${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/${script} ${args})
+  set_tests_properties(${name} PROPERTIES LABELS regression TIMEOUT 600)
+endfunction()
 if(TARGET ibdem)
-  add_test(NAME Restart.KilledRunRestartsBitIdentical
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/restart/kill_and_restart.sh $<TARGET_FILE:ibdem>)
-  set_tests_properties(Restart.KilledRunRestartsBitIdentical PROPERTIES LABELS regression TIMEOUT 300)
-  add_test(NAME Outputs.RunFolderOpensInVtkReaders
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/outputs/run_folder_opens.sh $<TARGET_FILE:ibdem> ${CMAKE_SOURCE_DIR})
-  set_tests_properties(Outputs.RunFolderOpensInVtkReaders PROPERTIES LABELS regression TIMEOUT 300)
-  add_test(NAME Cli.BadInputStopsCleanlyAndLosesNothing
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/cli/cli_errors.sh $<TARGET_FILE:ibdem> ${CMAKE_SOURCE_DIR})
-  set_tests_properties(Cli.BadInputStopsCleanlyAndLosesNothing PROPERTIES LABELS regression TIMEOUT 300)
-  add_test(NAME Cli.HostileInputsAndFaultsAreSurvived
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/cli/hardening.sh $<TARGET_FILE:ibdem> ${CMAKE_SOURCE_DIR})
-  set_tests_properties(Cli.HostileInputsAndFaultsAreSurvived PROPERTIES LABELS regression TIMEOUT 300)
-  add_test(NAME Pinned.ThreeShortCasesBitIdentical
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/pinned/pinned_outputs.sh $<TARGET_FILE:ibdem> ${CMAKE_SOURCE_DIR})
-  set_tests_properties(Pinned.ThreeShortCasesBitIdentical PROPERTIES LABELS regression TIMEOUT 600)
-  add_test(NAME Outputs.ReportParaViewStateAndWallWear
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/outputs/report_and_state.sh $<TARGET_FILE:ibdem> ${CMAKE_SOURCE_DIR})
-  set_tests_properties(Outputs.ReportParaViewStateAndWallWear PROPERTIES LABELS regression TIMEOUT 300)
-  add_test(NAME Cli.EveryShippedCasePassesCheck
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/cli/check_all_cases.sh $<TARGET_FILE:ibdem> ${CMAKE_SOURCE_DIR})
-  set_tests_properties(Cli.EveryShippedCasePassesCheck PROPERTIES LABELS regression TIMEOUT 300)
-  add_test(NAME Restart.KilledFluidRunRestartsBitIdentical
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/restart/fluid_kill_and_restart.sh $<TARGET_FILE:ibdem>)
-  set_tests_properties(Restart.KilledFluidRunRestartsBitIdentical PROPERTIES LABELS regression TIMEOUT 300)
-  add_test(NAME Restart.MayChangeOnlyTheEndAndTheLaterInflow
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/restart/change_on_restart.sh $<TARGET_FILE:ibdem>)
-  set_tests_properties(Restart.MayChangeOnlyTheEndAndTheLaterInflow PROPERTIES LABELS regression TIMEOUT 300)
-  add_test(NAME Restart.StartsFromAnotherRunsCheckpoint
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/restart/start_from.sh $<TARGET_FILE:ibdem>)
-  set_tests_properties(Restart.StartsFromAnotherRunsCheckpoint PROPERTIES LABELS regression TIMEOUT 300)
-endif()
-
-# The analysis scripts (scripts/analysis/, docs/analysis.md) on short real runs.
-if(TARGET ibdem)
-  add_test(NAME Analysis.ScriptsReadRunFolders
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/analysis/analysis_runs.sh $<TARGET_FILE:ibdem> ${CMAKE_SOURCE_DIR})
-  set_tests_properties(Analysis.ScriptsReadRunFolders PROPERTIES LABELS regression TIMEOUT 300)
+  ibdem_program_test(Restart.KilledRunRestartsBitIdentical restart/kill_and_restart.sh)
+  ibdem_program_test(Restart.KilledFluidRunRestartsBitIdentical restart/fluid_kill_and_restart.sh)
+  ibdem_program_test(Restart.MayChangeOnlyTheEndAndTheLaterInflow restart/change_on_restart.sh)
+  ibdem_program_test(Restart.StartsFromAnotherRunsCheckpoint restart/start_from.sh)
+  ibdem_program_test(Outputs.RunFolderOpensInVtkReaders outputs/run_folder_opens.sh SOURCE)
+  ibdem_program_test(Outputs.ReportParaViewStateAndWallWear outputs/report_and_state.sh SOURCE)
+  ibdem_program_test(Cli.BadInputStopsCleanlyAndLosesNothing cli/cli_errors.sh SOURCE)
+  ibdem_program_test(Cli.HostileInputsAndFaultsAreSurvived cli/hardening.sh SOURCE)
+  ibdem_program_test(Cli.EveryShippedCasePassesCheck cli/check_all_cases.sh SOURCE)
+  ibdem_program_test(Pinned.ThreeShortCasesBitIdentical pinned/pinned_outputs.sh SOURCE)
+  # The analysis scripts (scripts/analysis/, docs/analysis.md) on short real runs.
+  ibdem_program_test(Analysis.ScriptsReadRunFolders analysis/analysis_runs.sh SOURCE)
 endif()
 
 # The Python package (python/ibdem, docs/python.md) with Debian's python3: its unit tests
