@@ -537,7 +537,7 @@ void Simulation::write_wall_wear() const {
 void Simulation::advance_fluid() {
   // Fixed: one solver step of time.fluid_step. Adaptive: k equal sub-steps that land on the next
   // whole fluid step, k re-planned before each sub-step from the solver's own CFL and diffusion
-  // bounds (fluid_solver.hpp, step 1), so that the solver takes exactly the planned step: no
+  // bounds (FluidSolver::stable_step), so that the solver takes exactly the planned step: no
   // sliver of a step is left at the end, whose tiny dt would wreck the next step's AB2 weights
   // (b1 = 1 + r/2 with r = dt / dt_old).
   const double dt_f = case_.time.fluid_step;
@@ -551,22 +551,9 @@ void Simulation::advance_fluid() {
     return;
   }
   const fluid::FluidSolver& f = *fluid_;
-  const fluid::FluidConfig& cfg = f.config();
-  const double h = f.grid().h();
   const double target = static_cast<double>(fluid_step_ + 1) * dt_f;
   for (double left = target - f.time(); left > 1e-9 * dt_f; left = target - f.time()) {
-    double speed = 0.0;  // sum over c of max |u_c| over the active faces, as the solver's
-    for (int c = 0; c < 3; ++c) {
-      double m = 0.0;
-      const double* q = f.u(c).data();
-      for (const grid::RowRun& run : f.mask().active_faces(c))
-        for (std::ptrdiff_t i = run.begin; i < run.begin + run.count; ++i)
-          m = std::max(m, std::abs(q[i]));
-      speed += m;
-    }
-    double bound = std::min(cfg.dt, cfg.diffusion_number * h * h / f.nu());
-    if (speed > 0.0) bound = std::min(bound, cfg.cfl * h / speed);
-    const double k = std::max(1.0, std::ceil(left / (0.999 * bound)));
+    const double k = std::max(1.0, std::ceil(left / (0.999 * f.stable_step())));
     const fluid::StepReport& r = solver_step(left / k);
     fluid_dt_ = r.dt;
     poisson_iterations_ += r.poisson.iterations;

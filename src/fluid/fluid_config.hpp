@@ -17,6 +17,14 @@ struct InletSchedule {
   double at(double t) const;
 };
 
+/// The stability limits of the explicit step, one definition each (the case rules of
+/// io::validate and the solver's own checks use them):
+/// the Courant number sum_c |u_c| dt / h of the AB2 step of the skew-symmetric advection (the
+/// case rule applies it to 2 U_max dt / h, the Poiseuille peak; docs/validation/stability.md
+/// measures how much of it is stable), and the viscous number nu dt / h^2 of AB2 diffusion.
+inline constexpr double kMaxCourant = 0.5;
+inline constexpr double kMaxDiffusionNumber = 1.0 / 12.0;
+
 /// How the step dt is chosen.
 enum class StepControl {
   kFixed,        // dt = FluidConfig::dt every step (the paper's choice)

@@ -35,8 +35,8 @@ void check_config(const FluidConfig& c) {
   if (!(c.density > 0)) bad("density", c.density, "must be > 0");
   if (!(c.viscosity > 0)) bad("viscosity", c.viscosity, "must be > 0");
   if (!(c.dt > 0)) bad("dt", c.dt, "must be > 0");
-  if (!(c.cfl > 0)) bad("cfl", c.cfl, "must be > 0");
-  if (!(c.diffusion_number > 0 && c.diffusion_number < 1.0 / 12.0))
+  if (!(c.cfl > 0 && c.cfl <= kMaxCourant)) bad("cfl", c.cfl, "must be in (0, 0.5]");
+  if (!(c.diffusion_number > 0 && c.diffusion_number < kMaxDiffusionNumber))
     bad("diffusion_number", c.diffusion_number, "must be in (0, 1/12) for AB2 diffusion");
   if (!(c.wall_theta_min > 0 && c.wall_theta_min <= 1))
     bad("wall_theta_min", c.wall_theta_min, "must be in (0, 1]");
@@ -116,7 +116,7 @@ void FluidSolver::apply_inflow(double t) {
     }
 }
 
-double FluidSolver::choose_dt() const {
+double FluidSolver::stable_step() const {
   if (config_.step_control == StepControl::kFixed) return config_.dt;
   double speed = 0.0;
   for (int c = 0; c < 3; ++c) {
@@ -213,7 +213,7 @@ void FluidSolver::project(double dt) {
 
 const StepReport& FluidSolver::step(double dt_max) {
   // 1. time step
-  const double dt = std::min(choose_dt(), dt_max);
+  const double dt = std::min(stable_step(), dt_max);
   if (!(dt > 0)) throw Error("FluidSolver::step: dt must be > 0");
   double b1 = 1.0, b0 = 0.0;
   if (have_old_) {

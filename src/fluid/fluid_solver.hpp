@@ -71,6 +71,12 @@ class FluidSolver {
   /// output time), which the variable-step AB2 weights accommodate.
   const StepReport& step(double dt_max = 1e300);
 
+  /// The step the next step() takes without dt_max: the fixed step config().dt, or with
+  /// kCflAdaptive min(dt, cfl h / sum_c max |u_c|, diffusion_number h^2 / nu) over the active
+  /// faces (step 1 of the algorithm). The one definition of the fluid's step limits: drivers
+  /// that plan sub-steps ask it.
+  double stable_step() const;
+
   // --- state ---
   double time() const { return time_; }
   long steps() const { return steps_; }
@@ -129,7 +135,6 @@ class FluidSolver {
     // negative part (theta > 1) explicit
     double cw_implicit = 0.0, cw_explicit = 0.0;
   };
-  double choose_dt() const;
   void explicit_terms(std::array<grid::Field, 3>& n_out);
   void predictor(double dt, double b1, double b0);
   void apply_inflow(double t);

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "fluid/fluid_config.hpp"
 #include "fluid/pipe_grid.hpp"
 #include "geometry/pipe_path.hpp"
 #include "io/config/case.hpp"
@@ -102,7 +103,7 @@ void validate(const Case& c) {
   if (!(c.coupling.forcing_time >= 0.0 && c.coupling.forcing_time < 1.0))
     throw InputError("coupling.forcing_time", num(c.coupling.forcing_time),
                      "must be in [0, 1) s (0: the plain volume-fraction forcing)");
-  if (!(c.fluid.cfl > 0.0 && c.fluid.cfl <= 0.5))
+  if (!(c.fluid.cfl > 0.0 && c.fluid.cfl <= fluid::kMaxCourant))
     throw InputError("fluid.cfl", num(c.fluid.cfl),
                      "must be in (0, 0.5]: 0.5 bounds the AB2 skew-symmetric advection");
   if (!(c.fluid.poisson_tolerance > 0.0 && c.fluid.poisson_tolerance < 1.0))
@@ -174,19 +175,20 @@ void validate(const Case& c) {
     }
     const double u_peak = 2.0 * c.inlet.max_velocity();
     const double cfl = u_peak * c.time.fluid_step / h;
-    if (c.fluid.step_control == FluidStepControl::fixed && !(cfl <= 0.5))
+    if (c.fluid.step_control == FluidStepControl::fixed && !(cfl <= fluid::kMaxCourant))
       throw InputError("time.fluid_step", num(c.time.fluid_step),
                        "fluid Courant number 2 U_max dt / h = " + sig(cfl) +
-                           " is above 0.5 (U_max = " + num(c.inlet.max_velocity()) + " m/s, h = " +
-                           sig(h) + " m); use fluid_step <= " + sig(0.5 * h / u_peak) + " s");
+                           " is above 0.5 (U_max = " + num(c.inlet.max_velocity()) +
+                           " m/s, h = " + sig(h) +
+                           " m); use fluid_step <= " + sig(fluid::kMaxCourant * h / u_peak) + " s");
     const double nu = c.fluid.viscosity / c.fluid.density;
     const double visc = nu * c.time.fluid_step / (h * h);
-    if (!(visc <= 1.0 / 12.0))
+    if (!(visc <= fluid::kMaxDiffusionNumber))
       throw InputError(
           "time.fluid_step", num(c.time.fluid_step),
           "viscous number nu dt / h^2 = " + sig(visc) +
               " is above 1/12, the explicit (AB2) diffusion limit; use fluid_step <= " +
-              sig(h * h / (12.0 * nu)) + " s");
+              sig(fluid::kMaxDiffusionNumber * h * h / nu) + " s");
   }
 
   // [insertion]: the slab must lie in the pipe and hold a grain.
