@@ -10,7 +10,7 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j"$(nproc)" --target ibdem
 out=${1:-runs/case_II}
 case=${2:-cases/paper/case_II.toml}
-if [ -f "$out/checkpoints/latest" ]; then
+if [ -d "$out/checkpoints" ]; then
   ./build/src/app/ibdem run "$case" --restart "$out"  # continue a stopped run
 else
   ./build/src/app/ibdem run "$case" --out "$out"

@@ -81,7 +81,11 @@ RunFolder::RunFolder(fs::path dir, Mode mode) : dir_(std::move(dir)) {
                       "--restart " +
                           dir_.string() +
                           ", replace it with --overwrite, or choose another --out"));
-  if (mode == Mode::fresh && holds_anything_but_the_lock(dir_))
+  // A run that was killed before its first checkpoint left its provenance.json and no
+  // checkpoint: nothing to continue, and its files are the program's own: a fresh run replaces
+  // them (what `run it again after a crash` needs).
+  const bool unfinished_start = fs::exists(dir_ / "provenance.json", ec) && !has_checkpoints;
+  if (mode == Mode::fresh && !unfinished_start && holds_anything_but_the_lock(dir_))
     refuse(InputError(key, dir_.string(),
                       "this folder is not empty and holds no ibdem run; choose a new or empty "
                       "folder, or give --overwrite to write into it (files of the same names are "

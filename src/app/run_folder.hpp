@@ -8,8 +8,9 @@
 // A fresh run (no --restart) takes a folder that does not exist, is empty, or (with --overwrite)
 // holds anything: then its old checkpoints are removed, so that no later --restart can continue
 // from a state of the run it replaced. Without --overwrite a folder holding checkpoints is
-// refused with the --restart hint, any other non-empty folder as not an ibdem run. Refusals
-// leave the folder exactly as they found it.
+// refused with the --restart hint; a folder of a run killed before its first checkpoint (its
+// provenance.json, no checkpoints) is taken afresh; any other non-empty folder is refused as not
+// an ibdem run. Refusals leave the folder exactly as they found it.
 #include <filesystem>
 
 namespace ibdem::app {

@@ -73,6 +73,9 @@ expect not-empty 2 "not empty" run "$dem" --out "$work/mine" --set time.end=0.02
 [ "$(cat "$work/mine/series.csv")" = "my data" ] || { echo "FAIL: the user's file changed"; fail=1; }
 [ -e "$work/mine/ibdem.lock" ] && { echo "FAIL: a refused run left its lock file"; fail=1; }
 expect overwrite 0 "finished" run "$dem" --out "$work/mine" --set time.end=0.02 --overwrite
+# A run killed before its first checkpoint (its provenance.json, no checkpoints) starts afresh.
+rm -rf "$work/mine/checkpoints"
+expect unfinished-start 0 "finished" run "$dem" --out "$work/mine" --set time.end=0.02
 head -n 1 "$work/mine/series.csv" | grep -q '^time,' || { echo "FAIL: --overwrite did not write"; fail=1; }
 
 # 4.
