@@ -127,8 +127,16 @@ TEST(SolidFraction, ListHoldsEveryCellWithAPositiveRawFraction) {
   std::mt19937_64 rng(99);
   SolidFractionList list;
   for (double r_over_h : {1.5, 3.0}) {
-    for (int t = 0; t < 20; ++t) {
-      const Sphere s{random_centre(rng, kGrid), r_over_h * kGrid.h};
+    for (int t = 0; t < 21; ++t) {
+      Sphere s{random_centre(rng, kGrid), r_over_h * kGrid.h};
+      if (t == 20) {
+        // A cell on a diagonal of the sphere at the far end of the ramp, where the plane-cube
+        // fraction is a few 1e-9 (t = 0.0012 in plane_cube_fraction): random centres rarely
+        // put a cell there, and only there does a ramp cut short lose a cell.
+        const double rr = r_over_h, dist = (rr - 1.0 / (12.0 * rr) + 0.865) * kGrid.h;
+        const Vec3 cell = kGrid.origin + kGrid.h * Vec3{30.5, 30.5, 30.5};
+        s.x = cell - dist / std::sqrt(3.0) * Vec3{1.0, 1.0, 1.0};
+      }
       solid_fraction(s, kGrid, list, {true, false});  // raw fractions, curvature shift on
       std::map<std::tuple<int, int, int>, double> listed;
       for (const CellWeight& c : list.cells) {
