@@ -26,7 +26,8 @@ PY=/usr/bin/python3
 
 rm -rf "$TREE" "$LOGS"
 mkdir -p "$TREE" "$LOGS"
-git -C "$ROOT" archive "$REV" | tar -x -C "$TREE"
+REV_ID=$(git -C "$ROOT" rev-parse --short "$REV")  # the tree tested (HEAD may move meanwhile)
+git -C "$ROOT" archive "$REV_ID" | tar -x -C "$TREE"
 launcher=()
 if command -v ccache > /dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
 cmake -S "$TREE" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DIBDEM_BENCH=OFF "${launcher[@]}" \
@@ -75,7 +76,7 @@ run_tests() {  # log-prefix, executables...
   echo "${failed[*]:-}"
 }
 
-echo "== $(date -u '+%F %T') UTC: baseline build of $REV ($all_targets)"
+echo "== $(date -u '+%F %T') UTC: baseline build of $REV_ID ($all_targets)"
 # shellcheck disable=SC2086
 build $all_targets || { echo "baseline build failed: $LOGS/build.log"; exit 2; }
 # shellcheck disable=SC2086
@@ -116,6 +117,6 @@ EOF
 done
 echo
 echo "== $(date -u '+%F %T') UTC, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)," \
-  "$(nproc) CPUs, tree $(git -C "$ROOT" rev-parse --short "$REV")"
+  "$(nproc) CPUs, tree $REV_ID"
 cat "$results"
 ((survived == 0)) || { echo "$survived mutation(s) survived"; exit 1; }
