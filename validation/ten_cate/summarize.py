@@ -197,14 +197,20 @@ def main():
     exp = json.load(open(os.path.join(a.data, "ten_cate_2002.json")))["cases"]
     paper = read_table(os.path.join(a.data, "schnorr_filho_2022_table2.csv"))
 
-    runs = {}
-    for path in sorted(glob.glob(os.path.join(a.docs, "summary_*.txt"))):
-        name = os.path.basename(path)[len("summary_"):-4]
-        s = read_kv(path)
-        opt = read_kv(os.path.join(a.docs, "options_%s.txt" % name))
-        ser_path = os.path.join(a.docs, "series_%s.csv" % name)
-        runs[name] = {"summary": s, "options": opt,
-                      "series": read_series(ser_path) if os.path.exists(ser_path) else None}
+    def read_runs(folder):
+        out = {}
+        for path in sorted(glob.glob(os.path.join(folder, "summary_*.txt"))):
+            name = os.path.basename(path)[len("summary_"):-4]
+            s = read_kv(path)
+            opt = read_kv(os.path.join(folder, "options_%s.txt" % name))
+            ser_path = os.path.join(folder, "series_%s.csv" % name)
+            out[name] = {"summary": s, "options": opt,
+                         "series": read_series(ser_path) if os.path.exists(ser_path) else None}
+        return out
+
+    runs = read_runs(a.docs)
+    # the runs the product's forcing changed, as made with the plain form (plain_forcing/README.md)
+    plain = read_runs(os.path.join(a.docs, "plain_forcing"))
 
     def run(case, n, suffix=""):
         return runs.get("%s_N%s%s" % (case, nstr(n), suffix))
@@ -473,7 +479,14 @@ def main():
     # (validation/ten_cate/discussion.md.in; scripts/docs_gen.py) ---
     disc = os.path.join(os.path.dirname(os.path.abspath(__file__)), "discussion.md.in")
     if os.path.exists(disc):
-        md.append(dg.render(disc, discussion_names(runs, exp, paper, run, umax)).rstrip("\n"))
+        names = discussion_names(runs, exp, paper, run, umax)
+
+        def plain_u(c, n, dt):
+            """u_max of the plain-form run of case c, N = n, step dt (plain_forcing/)."""
+            return float(plain["%s_N%s_dt%s" % (c, nstr(n), nstr(dt))]["summary"]["u_max"])
+
+        names["PU"] = plain_u
+        md.append(dg.render(disc, names).rstrip("\n"))
         md.append("")
 
     # --- wall times ---
