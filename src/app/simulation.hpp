@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "app/fluid_fields.hpp"
+#include "app/run_outputs.hpp"
 #include "app/start_source.hpp"
 #include "core/log.hpp"
 #include "coupling/dem_coupling.hpp"
@@ -67,31 +68,25 @@ class Simulation {
   const fluid::FluidSolver* fluid() const { return fluid_.get(); }
 
  private:
-  void open_outputs(bool restarting, double restart_time);
-  void write_output();
+  RunOutputs::Snapshot snapshot() const;
   void write_checkpoint();
   /// The DEM state and the insertion sequence of a checkpoint (restore and start_from).
   void restore_grains(const io::ArchiveReader& ar);
   void record_exits();
-  void write_wall_wear() const;
   void advance_fluid();
   const fluid::StepReport& solver_step(double dt_max);
-  void write_fluid_images();
-  void write_fluid_means();
 
   io::Case case_;
   std::string case_text_;
   std::filesystem::path out_;
   Log& log_;
+  RunOutputs outputs_;  // what is written (this class says when)
   std::unique_ptr<dem::DemSystem> dem_;
   std::unique_ptr<dem::Inserter> inserter_;
   std::uint64_t fluid_step_ = 0;  // fluid steps taken: t = fluid_step_ * time.fluid_step
   std::uint64_t steps_total_ = 0, steps_per_output_ = 0, steps_per_checkpoint_ = 0;
   std::uint64_t exited_outlet_ = 0, exited_inlet_ = 0;
   std::vector<dem::ExitRecord> exits_;
-  std::optional<io::CsvSeries> series_, exits_csv_;
-  std::optional<io::PvdSeries> particles_pvd_, contacts_pvd_;
-  std::vector<dem::ContactInfo> contacts_;  // scratch
   bool restored_ = false;
 
   // The fluid (coupling.mode = "fluid"); the pipe outlives the solver's level set.
@@ -101,10 +96,9 @@ class Simulation {
   std::unique_ptr<FluidAverages> averages_;
   std::uint64_t steps_per_fluid_output_ = 0;  // 0: no fluid images
   std::uint64_t average_first_step_ = 0;      // first fluid step sampled by the averages
-  std::optional<io::PvdSeries> fluid_pvd_, fluid_y0_pvd_;
-  std::int64_t poisson_iterations_ = 0;  // MG-PCG iterations over the last fluid step
-  std::int64_t fluid_substeps_ = 0;      // solver steps in the last fluid step
-  double fluid_dt_ = 0.0;                // the last solver step, s
+  std::int64_t poisson_iterations_ = 0;       // MG-PCG iterations over the last fluid step
+  std::int64_t fluid_substeps_ = 0;           // solver steps in the last fluid step
+  double fluid_dt_ = 0.0;                     // the last solver step, s
 
   // The resolved coupling (coupling.mode = "resolved").
   std::unique_ptr<coupling::ResolvedCoupling> coupling_;
