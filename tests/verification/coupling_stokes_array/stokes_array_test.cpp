@@ -32,10 +32,12 @@
 //    neighbouring pairs scatter, e.g. 14 -> 16 gives -1.8, so only this pair is asserted);
 //  - the IB force balances the driving force to 1e-4 at steady state (momentum balance of the
 //    periodic cell; the force sum and the internal-fluid term).
-// Would catch: a wrong effective size of the sphere of more than ~2 % of K (solid fractions,
-// normalisation), a forcing that does not hold the rigid velocity on the cut faces (weight, sign,
-// relaxation time), a wrong force sum (forcing reaction, internal-fluid term), and a coupling
-// whose error no longer falls with h. Takes ~40 s in Release on one core.
+// Would catch: a wrong effective size of the sphere that moves K by more than ~3 % (solid
+// fractions, normalisation), a forcing that does not hold the rigid velocity on the cut faces
+// (weight, sign, relaxation time), a force sum that differs from what the fluid receives by more
+// than 1e-4 (forcing reaction; the internal-fluid term vanishes in steady flow and is not
+// tested here), and a coupling whose error no longer falls with h. Takes 25-35 s in Release on
+// one core (33 s in the full suite with ctest -j2 on 2026-12-20).
 #include <gtest/gtest.h>
 
 #include <cmath>

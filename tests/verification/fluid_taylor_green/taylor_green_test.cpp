@@ -12,8 +12,10 @@
 // plane (xy, yz, zx) is run once, so all three velocity components and strides are exercised.
 // The error levels themselves are not checked against golden numbers, only the orders.
 // Would catch: a loss of second order in space (a wrong stencil, a wrong stride on one axis) or in
-// time (the AB2 coefficients, a pressure that is not updated incrementally), and an advection term
-// of the wrong sign or form.
+// time (the AB2 coefficients), and an advection term of the wrong sign or form. Not the pressure
+// update: in a periodic box the projection removes any error of the predictor's pressure
+// gradient exactly (mutations P4, P5 of docs/dev/testing.md leave these errors unchanged to the
+// last digit; Projection.FluidAtRestUnderABodyForceKeepsTheHydrostaticPressure catches them).
 #include <gtest/gtest.h>
 
 #include <cmath>
