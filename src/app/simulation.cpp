@@ -89,99 +89,26 @@ double Simulation::time() const { return fluid_step_ * case_.time.fluid_step; }
 
 // --- checkpoint: every piece of state the next steps depend on ---------------------------------
 
-namespace {
-
-const char* const kFluidU[3] = {"fluid.u0", "fluid.u1", "fluid.u2"};
-const char* const kFluidNOld[3] = {"fluid.n_old0", "fluid.n_old1", "fluid.n_old2"};
-
-template <class F>
-void for_each_particle_array(dem::Particles& p, F&& f) {
-  f("p.id", p.id);
-  f("p.radius", p.radius);
-  f("p.mass", p.mass);
-  f("p.inv_mass", p.inv_mass);
-  f("p.inv_inertia", p.inv_inertia);
-  f("p.x", p.x);
-  f("p.v", p.v);
-  f("p.omega", p.omega);
-  f("p.force", p.force);
-  f("p.torque", p.torque);
-  f("p.external_force", p.external_force);
-  f("p.external_torque", p.external_torque);
-  f("p.insertion_time", p.insertion_time);
-  f("p.quadrant", p.quadrant);
-  f("p.x_ref", p.x_ref);
-  f("p.wall_hint", p.wall_hint);
-  f("p.wall_xi", p.wall_xi);
-}
-
-}  // namespace
-
 void Simulation::write_checkpoint() {
   io::CheckpointStore store(out_);
   const fs::path file = store.prepare(time());
   {
     io::ArchiveWriter ar(file, case_text_);
-    dem::DemState s = dem_->state();
-    ar.write_value("sim.fluid_step", fluid_step_);
-    ar.write_value("sim.exited_outlet", exited_outlet_);
-    ar.write_value("sim.exited_inlet", exited_inlet_);
-    ar.write_value("dem.time", s.time);
-    ar.write_value("dem.step_count", s.step_count);
-    ar.write_value("dem.next_id", s.next_id);
-    ar.write_value("dem.neighbours_valid", static_cast<std::uint8_t>(s.neighbours_valid));
-    ar.write_value("dem.wall_slots", static_cast<std::int32_t>(s.particles.wall_slots));
-    for_each_particle_array(s.particles, [&](const char* name, auto& v) { ar.write(name, v); });
-    ar.write("dem.pairs", s.pairs);
-    if (inserter_) ar.write_value("insertion.state", inserter_->state());
-    if (wear_) {
-      const dem::WallWear::State w = wear_->state();
-      ar.write("wear.impact", w.impact);
-      ar.write("wear.shear", w.shear);
-      ar.write("wear.archard", w.archard);
-      ar.write("wear.contact_time", w.contact_time);
-      ar.write_value("wear.duration", w.duration);
-    }
-    if (fluid_) {
-      const fluid::FluidState f = fluid_->state();
-      for (int c = 0; c < 3; ++c) {
-        ar.write(kFluidU[c], f.u[c]);
-        ar.write(kFluidNOld[c], f.n_old[c]);
-      }
-      ar.write("fluid.p", f.p);
-      ar.write("fluid.phi", f.phi);
-      ar.write_value("fluid.time", f.time);
-      ar.write_value("fluid.dt_old", f.dt_old);
-      ar.write_value("fluid.steps", static_cast<std::int64_t>(f.steps));
-      ar.write_value("fluid.have_old", static_cast<std::uint8_t>(f.have_old));
-      ar.write_value("fluid.poisson_iterations", poisson_iterations_);
-      ar.write_value("fluid.substeps", fluid_substeps_);
-      ar.write_value("fluid.last_dt", fluid_dt_);
-      ar.write_value("average.samples", averages_->samples_);
-      ar.write("average.velocity", averages_->sum_velocity);
-      ar.write("average.pressure", averages_->sum_pressure);
-      ar.write("average.fluid_fraction", averages_->sum_fluid_fraction);
-    }
+    write_run_state(ar, counters(), parts());
     ar.commit();
   }
   store.commit(file, 3);
 }
 
-// The DEM state (clock, grains, contact histories) and the insertion sequence of a checkpoint.
-void Simulation::restore_grains(const io::ArchiveReader& ar) {
-  dem::DemState s;
-  s.time = ar.read_value<double>("dem.time");
-  s.step_count = ar.read_value<std::uint64_t>("dem.step_count");
-  s.next_id = ar.read_value<std::uint64_t>("dem.next_id");
-  s.neighbours_valid = ar.read_value<std::uint8_t>("dem.neighbours_valid") != 0;
-  s.particles.wall_slots = ar.read_value<std::int32_t>("dem.wall_slots");
-  for_each_particle_array(s.particles, [&](const char* name, auto& v) {
-    using T = typename std::decay_t<decltype(v)>::value_type;
-    v = ar.read<T>(name);
-  });
-  s.pairs = ar.read<dem::PairHistory>("dem.pairs");
-  dem_->set_state(s);
-  if (inserter_) inserter_->set_state(ar.read_value<dem::InserterState>("insertion.state"));
+RunCounters Simulation::counters() const {
+  return {fluid_step_,
+          exited_outlet_,
+          exited_inlet_,
+          {poisson_iterations_, fluid_substeps_, fluid_dt_}};
+}
+
+RunParts Simulation::parts() {
+  return {*dem_, inserter_.get(), fluid_.get(), averages_.get(), wear_.get()};
 }
 
 void Simulation::restore(const fs::path& state_file) {
@@ -230,42 +157,19 @@ void Simulation::restore(const fs::path& state_file) {
   if (inlet_changed)
     log_.info("restart: the inlet schedule changes after t = " + io::format_number(t_restart) +
               " s (it agrees with the checkpoint's up to then)");
-  exited_outlet_ = ar.read_value<std::uint64_t>("sim.exited_outlet");
-  exited_inlet_ = ar.read_value<std::uint64_t>("sim.exited_inlet");
-  restore_grains(ar);
-  if (wear_) {
-    if (ar.has("wear.impact")) {
-      wear_->set_state({ar.read<double>("wear.impact"), ar.read<double>("wear.shear"),
-                        ar.read<double>("wear.archard"), ar.read<double>("wear.contact_time"),
-                        ar.read_value<double>("wear.duration")});
-    } else {
-      log_.warn(
-          "the checkpoint holds no wall-wear sums (written before they existed): "
-          "wall_wear.csv counts from t = " +
-          io::format_number(t_restart) + " s");
-    }
-  }
-  if (fluid_) {
-    fluid::FluidState f;
-    for (int c = 0; c < 3; ++c) {
-      f.u[c] = ar.read<double>(kFluidU[c]);
-      f.n_old[c] = ar.read<double>(kFluidNOld[c]);
-    }
-    f.p = ar.read<double>("fluid.p");
-    f.phi = ar.read<double>("fluid.phi");
-    f.time = ar.read_value<double>("fluid.time");
-    f.dt_old = ar.read_value<double>("fluid.dt_old");
-    f.steps = static_cast<long>(ar.read_value<std::int64_t>("fluid.steps"));
-    f.have_old = ar.read_value<std::uint8_t>("fluid.have_old") != 0;
-    fluid_->set_state(f);
-    poisson_iterations_ = ar.read_value<std::int64_t>("fluid.poisson_iterations");
-    fluid_substeps_ = ar.read_value<std::int64_t>("fluid.substeps");
-    fluid_dt_ = ar.read_value<double>("fluid.last_dt");
-    averages_->samples_ = ar.read_value<std::uint64_t>("average.samples");
-    ar.read_into("average.velocity", std::span<Vec3>(averages_->sum_velocity));
-    ar.read_into("average.pressure", std::span<double>(averages_->sum_pressure));
-    ar.read_into("average.fluid_fraction", std::span<double>(averages_->sum_fluid_fraction));
-  }
+  RunCounters n;
+  const bool wear_found = read_run_state(ar, n, parts());
+  fluid_step_ = n.fluid_step;
+  exited_outlet_ = n.exited_outlet;
+  exited_inlet_ = n.exited_inlet;
+  poisson_iterations_ = n.stats.poisson_iterations;
+  fluid_substeps_ = n.stats.substeps;
+  fluid_dt_ = n.stats.dt;
+  if (!wear_found)
+    log_.warn(
+        "the checkpoint holds no wall-wear sums (written before they existed): "
+        "wall_wear.csv counts from t = " +
+        io::format_number(t_restart) + " s");
   restored_ = true;
 }
 
@@ -278,7 +182,7 @@ void Simulation::start_from(const StartSource& from) {
   // The grains and the insertion sequence, as a restart reads them. The held fluid force
   // (external_force) is the other run's; this run's first coupled step replaces it before any
   // DEM sub-step.
-  restore_grains(ar);
+  read_grains(ar, *dem_, inserter_.get());
 
   if (fluid_) {
     fluid::FluidState f = fluid_->state();

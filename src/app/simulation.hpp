@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "app/fluid_fields.hpp"
+#include "app/run_checkpoint.hpp"
 #include "app/run_outputs.hpp"
 #include "app/start_source.hpp"
 #include "core/log.hpp"
@@ -70,8 +71,9 @@ class Simulation {
  private:
   RunOutputs::Snapshot snapshot() const;
   void write_checkpoint();
-  /// The DEM state and the insertion sequence of a checkpoint (restore and start_from).
-  void restore_grains(const io::ArchiveReader& ar);
+  /// What a checkpoint stores (app/run_checkpoint.hpp).
+  RunCounters counters() const;
+  RunParts parts();
   void record_exits();
   void advance_fluid();
   const fluid::StepReport& solver_step(double dt_max);
