@@ -167,7 +167,7 @@ int check_command(const io::Case& c, std::ostream& out) {
         std::string("(") + g(100.0 * mask.fluid_fraction()) + " % of the box)");
     row(out, "D/h", g(big_d / h), "(>= 8)");
     row(out, "Courant number 2 U dt / h", g(cfl2),
-        c.fluid.step_control == io::FluidStepControl::fixed
+        c.fluid.step_control == fluid::StepControl::kFixed
             ? "(limit 0.5; fixed step)"
             : "(adaptive: sub-steps at fluid.cfl = " + g(c.fluid.cfl) + ")");
     row(out, "viscous number nu dt / h^2", g(nu_f * dt / (h * h)), "(limit 1/12)");

@@ -9,19 +9,13 @@
 namespace ibdem::app {
 
 fluid::FluidConfig fluid_config(const io::Case& c, double inlet_area) {
-  fluid::FluidConfig f;
-  f.density = c.fluid.density;
-  f.viscosity = c.fluid.viscosity;
+  // The fluid's own settings as the case read them, and what other tables set.
+  fluid::FluidConfig f = c.fluid;
   f.dt = c.time.fluid_step;
-  f.step_control = c.fluid.step_control == io::FluidStepControl::adaptive
-                       ? fluid::StepControl::kCflAdaptive
-                       : fluid::StepControl::kFixed;
-  f.cfl = c.fluid.cfl;
+  f.inlet = {};
   f.inlet.value = c.inlet.velocity;
   for (const auto& p : c.inlet.schedule) f.inlet.points.emplace_back(p.time, p.velocity);
   f.inlet_area = inlet_area;
-  f.poisson_rel_tol = c.fluid.poisson_tolerance;
-  f.poisson_max_iter = c.fluid.poisson_max_iterations;
   return f;  // no body force: the fluid carries no gravity (DESIGN §1)
 }
 

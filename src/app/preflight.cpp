@@ -135,7 +135,7 @@ std::vector<std::string> stability_warnings(const io::Case& c) {
   const double pe = u * h / nu;
   const double courant = 2.0 * u * c.time.fluid_step / h;
   const auto& largest = kFluidStable[std::size(kFluidStable) - 1];
-  if (c.fluid.step_control == io::FluidStepControl::fixed) {
+  if (c.fluid.step_control == fluid::StepControl::kFixed) {
     const StableCourant* row = nullptr;
     double limit = 0.0;
     for (std::size_t k = 0; k < std::size(kFluidStable); ++k)

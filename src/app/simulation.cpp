@@ -55,12 +55,8 @@ Simulation::Simulation(const io::Case& c, fs::path out, Log& log)
     if (c.coupling.mode == io::CouplingMode::fluid && c.insertion.rate > 0.0)
       log_.info("coupling.mode = \"fluid\": no grains, [insertion] ignored");
     if (c.coupling.mode == io::CouplingMode::resolved) {
-      coupling::CouplingOptions opt;
-      opt.force_model = c.coupling.force_model == io::ForceModel::paper
-                            ? coupling::ForceModel::paper
-                            : coupling::ForceModel::forcing;
-      opt.internal_fluid = c.coupling.internal_fluid;
-      opt.forcing_time = c.coupling.forcing_time;
+      // The coupling's own settings, as the case read them.
+      const coupling::CouplingOptions& opt = c.coupling;
       coupling_ = std::make_unique<coupling::ResolvedCoupling>(*fluid_, opt);
     }
   }
@@ -152,7 +148,7 @@ void Simulation::restore(const fs::path& state_file) {
   if (step_changed)
     log_.info(
         "restart: the step control changes to " +
-        std::string(b.fluid.step_control == io::FluidStepControl::fixed ? "fixed" : "adaptive") +
+        std::string(b.fluid.step_control == fluid::StepControl::kFixed ? "fixed" : "adaptive") +
         " (cfl " + io::format_number(b.fluid.cfl) + ")");
   if (inlet_changed)
     log_.info("restart: the inlet schedule changes after t = " + io::format_number(t_restart) +
@@ -244,7 +240,7 @@ void Simulation::advance_fluid() {
   const double dt_f = case_.time.fluid_step;
   poisson_iterations_ = 0;
   fluid_substeps_ = 0;
-  if (case_.fluid.step_control == io::FluidStepControl::fixed) {
+  if (case_.fluid.step_control == fluid::StepControl::kFixed) {
     const fluid::StepReport& r = solver_step(1e300);
     poisson_iterations_ = r.poisson.iterations;
     fluid_substeps_ = 1;

@@ -33,32 +33,13 @@
 #include <vector>
 
 #include "core/vec3.hpp"
+#include "coupling/coupling_options.hpp"
 #include "coupling/forcing_time.hpp"
 #include "coupling/ib/direct_forcing.hpp"
 #include "coupling/ib/solid_fraction.hpp"
 #include "fluid/fluid_solver.hpp"
 
 namespace ibdem::coupling {
-
-/// How the force and torque on a sphere are evaluated (see the header comment).
-enum class ForceModel {
-  forcing,  // reaction to the direct forcing plus the internal-fluid term (default)
-  paper,    // sum alpha (-grad p + mu lap u) h^3 over the covered faces (paper eq. 6, CFDEM)
-};
-
-struct CouplingOptions {
-  ForceModel force_model = ForceModel::forcing;
-  /// Include the rate of change of the internal fluid momentum (forcing model only). Off: the
-  /// forcing reaction alone (Uhlmann's form without the rigid-body correction): for tests.
-  bool internal_fluid = true;
-  /// Relaxation time tau0 of the forcing on partially covered faces, s (ib/direct_forcing.hpp,
-  /// forcing_weight): 0 = the volume-fraction forcing, whose effective sphere depends on dt;
-  /// > 0 = the same forcing made independent of dt (equal to it at dt = tau0). The default is
-  /// the product's (kDefaultForcingTime, the paper's step), so that tests, drivers and the
-  /// program all run the forcing users run unless they ask for the plain form.
-  double forcing_time = kDefaultForcingTime;
-  SolidFractionOptions fractions;
-};
 
 /// A sphere as the coupling sees it: its rigid-body motion and radius.
 struct Body {

@@ -13,27 +13,12 @@
 #include <string_view>
 #include <vector>
 
-#include "coupling/forcing_time.hpp"
+#include "coupling/coupling_options.hpp"
 #include "dem/dem_config.hpp"
+#include "fluid/fluid_config.hpp"
 #include "geometry/pipe_path.hpp"
 
 namespace ibdem::io {
-
-/// How the fluid solver chooses its step (fluid::StepControl).
-enum class FluidStepControl {
-  fixed,     // one fluid step of time.fluid_step per time step (the paper's choice)
-  adaptive,  // sub-steps within each time.fluid_step, each with Courant number <= fluid.cfl
-};
-
-/// [fluid]: the carrier liquid (incompressible, Newtonian) and its solver's settings.
-struct FluidConfig {
-  double density = 1000.0;    // kg/m3
-  double viscosity = 1.0e-3;  // dynamic viscosity, Pa s
-  FluidStepControl step_control = FluidStepControl::fixed;
-  double cfl = 0.3;                  // Courant number target of the adaptive step
-  double poisson_tolerance = 1e-8;   // relative residual of the pressure solve
-  int poisson_max_iterations = 200;  // MG-PCG iterations per pressure solve, at most
-};
 
 /// One point of an inlet velocity schedule: time (s), velocity (m/s).
 struct SchedulePoint {
@@ -57,18 +42,11 @@ struct InletConfig {
 /// the immersed-boundary method, four-way coupled (coupling/resolved_coupling.hpp).
 enum class CouplingMode { none, fluid, resolved };
 
-/// How the hydrodynamic force on a grain is evaluated (coupling::ForceModel).
-enum class ForceModel {
-  forcing,  // reaction to the direct forcing + rate of change of the internal fluid momentum
-  paper,    // sum alpha (-grad p + mu lap u) h^3 over the covered faces (the paper's eq. 6)
-};
-
-struct CouplingConfig {
+/// [coupling]: the mode, and the coupling module's own settings (coupling/coupling_options.hpp:
+/// force_model, internal_fluid, forcing_time, with their defaults), which the keys read into
+/// directly; ResolvedCoupling takes the CouplingOptions part as it is.
+struct CouplingConfig : coupling::CouplingOptions {
   CouplingMode mode = CouplingMode::none;
-  ForceModel force_model = ForceModel::forcing;
-  bool internal_fluid = true;  // forcing model: include the internal-fluid term (Kempe 2012)
-  // s: relaxation time tau0 of the forcing (0: plain form); the coupling owns the default
-  double forcing_time = coupling::kDefaultForcingTime;
 };
 
 /// [grid]: the uniform Cartesian fluid grid.
@@ -115,7 +93,11 @@ struct InitialConfig {
 struct Case {
   std::string title = "Elbow, DEM only: U = 0.06 m/s, Gamma = 50 /s";
   geometry::PipeSpec pipe = geometry::PipeSpec::paper_elbow();
-  FluidConfig fluid;
+  /// [fluid]: the fluid solver's own settings (fluid/fluid_config.hpp, with their defaults);
+  /// the keys set density, viscosity, step_control, cfl, poisson_rel_tol and
+  /// poisson_max_iter; its dt, inlet and inlet_area come from [time], [inlet] and the grid
+  /// (app::fluid_config).
+  fluid::FluidConfig fluid;
   InletConfig inlet;
   CouplingConfig coupling;
   dem::ParticleConfig particles;

@@ -495,22 +495,22 @@ std::vector<SchemaEntry> build_schema() {
   s.push_back(field(
       "fluid.viscosity", "Pa s", "dynamic viscosity of the liquid",
       [](auto& c) -> auto& { return c.fluid.viscosity; }));
-  s.push_back(choice<FluidStepControl>(
+  s.push_back(choice<fluid::StepControl>(
       "fluid.step_control",
       "fluid step: \"fixed\" one step of time.fluid_step; \"adaptive\" sub-steps within it, "
       "each with Courant number sum_c max|u_c| dt / h <= fluid.cfl",
       [](auto& c) -> auto& { return c.fluid.step_control; },
-      {{"fixed", FluidStepControl::fixed}, {"adaptive", FluidStepControl::adaptive}}));
+      {{"fixed", fluid::StepControl::kFixed}, {"adaptive", fluid::StepControl::kCflAdaptive}}));
   s.push_back(field(
       "fluid.cfl", "-", "Courant number of the adaptive step, in (0, 0.5]",
       [](auto& c) -> auto& { return c.fluid.cfl; }));
   s.push_back(field(
       "fluid.poisson_tolerance", "-",
       "pressure solve (MG-PCG) stops at this relative residual ||b - A x|| / ||b||, in (0, 1)",
-      [](auto& c) -> auto& { return c.fluid.poisson_tolerance; }));
+      [](auto& c) -> auto& { return c.fluid.poisson_rel_tol; }));
   s.push_back(field(
       "fluid.poisson_max_iterations", "-", "MG-PCG iterations per pressure solve, at most",
-      [](auto& c) -> auto& { return c.fluid.poisson_max_iterations; }));
+      [](auto& c) -> auto& { return c.fluid.poisson_max_iter; }));
   // [inlet]
   s.push_back(field(
       "inlet.velocity", "m/s", "uniform inlet velocity U",
@@ -538,13 +538,13 @@ std::vector<SchemaEntry> build_schema() {
       {{"none", CouplingMode::none},
        {"fluid", CouplingMode::fluid},
        {"resolved", CouplingMode::resolved}}));
-  s.push_back(choice<ForceModel>(
+  s.push_back(choice<coupling::ForceModel>(
       "coupling.force_model",
       "force on a grain: \"forcing\": reaction to the direct forcing plus the rate of change "
       "of the fluid momentum inside it (Uhlmann 2005, Kempe & Froehlich 2012); \"paper\": "
       "sum of alpha (-grad p + mu lap u) h^3 over the covered cells (the paper's eq. 6)",
       [](auto& c) -> auto& { return c.coupling.force_model; },
-      {{"forcing", ForceModel::forcing}, {"paper", ForceModel::paper}}));
+      {{"forcing", coupling::ForceModel::forcing}, {"paper", coupling::ForceModel::paper}}));
   s.push_back(field(
       "coupling.internal_fluid", "-",
       "forcing model: include the rate of change of the internal fluid momentum (off only to "

@@ -106,11 +106,11 @@ void validate(const Case& c) {
   if (!(c.fluid.cfl > 0.0 && c.fluid.cfl <= fluid::kMaxCourant))
     throw InputError("fluid.cfl", num(c.fluid.cfl),
                      "must be in (0, 0.5]: 0.5 bounds the AB2 skew-symmetric advection");
-  if (!(c.fluid.poisson_tolerance > 0.0 && c.fluid.poisson_tolerance < 1.0))
-    throw InputError("fluid.poisson_tolerance", num(c.fluid.poisson_tolerance),
+  if (!(c.fluid.poisson_rel_tol > 0.0 && c.fluid.poisson_rel_tol < 1.0))
+    throw InputError("fluid.poisson_tolerance", num(c.fluid.poisson_rel_tol),
                      "must be in (0, 1): a relative residual");
-  if (!(c.fluid.poisson_max_iterations >= 1))
-    throw InputError("fluid.poisson_max_iterations", std::to_string(c.fluid.poisson_max_iterations),
+  if (!(c.fluid.poisson_max_iter >= 1))
+    throw InputError("fluid.poisson_max_iterations", std::to_string(c.fluid.poisson_max_iter),
                      "must be >= 1");
 
   // [contact], [dem]
@@ -175,7 +175,7 @@ void validate(const Case& c) {
     }
     const double u_peak = 2.0 * c.inlet.max_velocity();
     const double cfl = u_peak * c.time.fluid_step / h;
-    if (c.fluid.step_control == FluidStepControl::fixed && !(cfl <= fluid::kMaxCourant))
+    if (c.fluid.step_control == fluid::StepControl::kFixed && !(cfl <= fluid::kMaxCourant))
       throw InputError("time.fluid_step", num(c.time.fluid_step),
                        "fluid Courant number 2 U_max dt / h = " + sig(cfl) +
                            " is above 0.5 (U_max = " + num(c.inlet.max_velocity()) +

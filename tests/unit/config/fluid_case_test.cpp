@@ -51,12 +51,12 @@ TEST(FluidCase, ModeFluidIsValidAndRoundTrips) {
           "output.fluid_every=0.1", "output.average_start=4"});
   EXPECT_NO_THROW(validate(c));
   EXPECT_EQ(c.coupling.mode, CouplingMode::fluid);
-  EXPECT_EQ(c.fluid.step_control, FluidStepControl::adaptive);
+  EXPECT_EQ(c.fluid.step_control, fluid::StepControl::kCflAdaptive);
   EXPECT_EQ(cell_size(c), 0.00254);
   EXPECT_TRUE(same_case(read_case(to_toml(c)), c));
   // Defaults: fixed step, no fluid images, no averages; h = d / cells_per_diameter.
   const Case d;
-  EXPECT_EQ(d.fluid.step_control, FluidStepControl::fixed);
+  EXPECT_EQ(d.fluid.step_control, fluid::StepControl::kFixed);
   EXPECT_EQ(d.output.fluid_every, 0.0);
   EXPECT_TRUE(std::isinf(d.output.average_start));
   EXPECT_EQ(cell_size(d), 0.006 / 6.0);
@@ -69,7 +69,7 @@ TEST(FluidCase, ResolvedNeedsTwoCellsPerDiameterAndReadsItsForceModel) {
   EXPECT_NO_THROW(validate(rc({"coupling.mode=\"resolved\"", "grid.cells_per_diameter=2.5"})));
   const Case c = rc({"coupling.mode=\"resolved\"", "coupling.force_model=\"paper\"",
                      "coupling.internal_fluid=false"});
-  EXPECT_EQ(c.coupling.force_model, ForceModel::paper);
+  EXPECT_EQ(c.coupling.force_model, coupling::ForceModel::paper);
   EXPECT_FALSE(c.coupling.internal_fluid);
   EXPECT_TRUE(same_case(read_case(to_toml(c)), c));
   expect_error([] { rc({"coupling.force_model=\"lagrangian\""}); }, "coupling.force_model", "");
