@@ -54,9 +54,9 @@ IBDEM_MEMORY_LIMIT=1e6 expect memory-limit-run 4 "IBDEM_MEMORY_LIMIT" run "$dem"
 absent "$work/mid"
 
 # An allocation that fails during the run (address space capped below the need, the estimate
-# bypassed): exit 4 and the error in log.txt. Not under AddressSanitizer, which reserves far more
-# address space than any cap leaves.
-if ! grep -q AddressSanitizer "$ibdem"; then
+# bypassed): exit 4 and the error in log.txt. Skipped where the program cannot even start under
+# the cap (a sanitizer build reserves far more address space than the cap leaves).
+if (ulimit -v 150000; "$ibdem" --version > /dev/null 2>&1); then
   (ulimit -v 150000; IBDEM_MEMORY_LIMIT=1e12 "$ibdem" run "$dem" --out "$work/oom" --threads 1 \
      "${mid[@]}" > "$work/oom.out" 2>&1)
   rc=$?
@@ -65,6 +65,8 @@ if ! grep -q AddressSanitizer "$ibdem"; then
   else
     echo "ok   bad-alloc (rc 4): $(grep -m1 "out of memory" "$work/oom.out" | cut -c1-120)"
   fi
+else
+  echo "skip bad-alloc: the program does not start under ulimit -v 150000 (a sanitizer build)"
 fi
 
 # 3.
