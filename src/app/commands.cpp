@@ -124,7 +124,7 @@ int run_command(const RunOptions& o) {
       log.info("restarted from " + state_file->string() +
                " at t = " + io::format_number(sim->time()) + " s");
     } else if (!c.initial.from.empty()) {
-      sim->start_from(resolve_start_source(c));
+      sim->start_from(*pre.start);  // read once, by the preflight
     }
     const std::string case_text = io::to_toml(c);
     write_file_atomically(out / "case.toml", case_text);

@@ -187,7 +187,7 @@ PreflightReport preflight(const io::Case& c) {
         gb(r.memory.bytes) + " is available (" + r.memory.source +
         "); use larger cells (grid.cells_per_diameter, grid.cell_size) or a machine with more "
         "memory");
-  if (!c.initial.from.empty()) (void)resolve_start_source(c);
+  if (!c.initial.from.empty()) r.start = resolve_start_source(c);
   r.warnings = stability_warnings(c);
   return r;
 }

@@ -9,9 +9,11 @@
 //   4. the stability range: warnings where the case lies outside the range in which the fluid
 //      step and the coupling were measured stable (docs/validation/stability.md), each naming
 //      the option that helps.
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "app/start_source.hpp"
 #include "io/config/case.hpp"
 
 namespace ibdem::app {
@@ -60,6 +62,7 @@ struct PreflightReport {
   Estimate estimate;
   MemoryLimit memory;
   std::vector<std::string> warnings;  // outside the measured stability range, each with a remedy
+  std::optional<StartSource> start;   // initial.from, read and checked: the run starts from it
 };
 
 /// Steps 1-4 above. Throws InputError for a rule of the case or of initial.from, ResourceError

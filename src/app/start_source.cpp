@@ -18,8 +18,6 @@ StartSource resolve_start_source(const io::Case& c) {
   try {
     s.state_file = io::CheckpointStore::resolve_restart(from);
     s.archive = std::make_unique<const io::ArchiveReader>(s.state_file);
-  } catch (const InputError&) {
-    throw;
   } catch (const Error& e) {
     throw InputError(key, from, std::string("no readable checkpoint there: ") + e.what());
   }

@@ -562,6 +562,16 @@ void DemSystem::contacts(std::vector<ContactInfo>& out) const {
         c.normal_force = pair_rec_[q].fn * c.normal;
         out.push_back(c);
       });
+  append_wall_contacts(out);
+}
+
+void DemSystem::wall_contacts(std::vector<ContactInfo>& out) const {
+  out.clear();
+  append_wall_contacts(out);
+}
+
+void DemSystem::append_wall_contacts(std::vector<ContactInfo>& out) const {
+  const Particles& p = p_;
   const auto ws = static_cast<std::size_t>(p.wall_slots);
   for (std::size_t i = 0; i < wall_delta_.size() / std::max<std::size_t>(ws, 1); ++i) {
     for (std::size_t s = 0; s < ws; ++s) {

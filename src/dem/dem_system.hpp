@@ -166,6 +166,8 @@ class DemSystem {
 
   /// Active contacts of the last force evaluation (empty right after construction/restore).
   void contacts(std::vector<ContactInfo>& out) const;
+  /// The wall contacts alone (the tail of contacts(), same order), without walking the pairs.
+  void wall_contacts(std::vector<ContactInfo>& out) const;
   std::vector<ContactInfo> contacts() const {
     std::vector<ContactInfo> c;
     contacts(c);
@@ -195,6 +197,7 @@ class DemSystem {
   void for_each_touching_pair(F&& f) const;
   void build_from_reference();
   void detach_history();
+  void append_wall_contacts(std::vector<ContactInfo>& out) const;
   void compute_forces(double dt);
   std::size_t remove_where(const std::vector<unsigned char>& remove);
 

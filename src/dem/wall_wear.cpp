@@ -33,12 +33,14 @@ WallWear::WallWear(const geometry::PipePath& pipe, const WallWearConfig& cfg) : 
   const int ns = n_s();
   area_.assign(static_cast<std::size_t>(ns) * static_cast<std::size_t>(n_theta_), 0.0);
   for (int i = 0; i < ns; ++i) {
-    const double len = s_edges_[static_cast<std::size_t>(i) + 1] - s_edges_[static_cast<std::size_t>(i)];
+    const double len =
+        s_edges_[static_cast<std::size_t>(i) + 1] - s_edges_[static_cast<std::size_t>(i)];
     for (int j = 0; j < n_theta_; ++j) {
       const double t0 = theta_edge(j), t1 = theta_edge(j + 1);
       double a = r * len * (t1 - t0);
       if (rc[static_cast<std::size_t>(i)] > 0.0) {
-        a = r * len * ((t1 - t0) + r / rc[static_cast<std::size_t>(i)] * (std::sin(t1) - std::sin(t0)));
+        a = r * len *
+            ((t1 - t0) + r / rc[static_cast<std::size_t>(i)] * (std::sin(t1) - std::sin(t0)));
       }
       area_[index(i, j)] = a;
     }
@@ -71,7 +73,8 @@ std::size_t WallWear::element_of(const Vec3& wall_point) const {
   const auto it = std::upper_bound(s_edges_.begin(), s_edges_.end(), s);
   const int i = std::clamp(static_cast<int>(it - s_edges_.begin()) - 1, 0, n_s() - 1);
   const double th = theta_of(wall_point, cp.point, cp.tangent);
-  const int j = std::clamp(static_cast<int>(th / (2.0 * std::numbers::pi) * n_theta_), 0, n_theta_ - 1);
+  const int j =
+      std::clamp(static_cast<int>(th / (2.0 * std::numbers::pi) * n_theta_), 0, n_theta_ - 1);
   return index(i, j);
 }
 
@@ -89,7 +92,7 @@ void WallWear::add_contact(const Vec3& wall_point, const Vec3& normal, double fn
 }
 
 void WallWear::accumulate(const DemSystem& dem, double dt) {
-  dem.contacts(buffer_);
+  dem.wall_contacts(buffer_);  // every DEM step: the pairs are not walked
   const Particles& p = dem.particles();
   for (const ContactInfo& c : buffer_) {
     if (c.kind != ContactKind::pipe_wall) continue;
