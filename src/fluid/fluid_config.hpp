@@ -34,8 +34,9 @@ enum class StepControl {
 struct FluidConfig {
   double density = 1000.0;    // rho, kg/m3
   double viscosity = 1.0e-3;  // dynamic viscosity mu, Pa s
-  Vec3 body_acceleration{};   // volume force per unit mass (e.g. a driving pressure gradient
-                              // -dp/dx / rho), m/s2
+  Vec3 body_acceleration{};       // volume force per unit mass, m/s2
+  Vec3 mean_pressure_gradient{};  // G, Pa/m: a mean pressure gradient that drives the flow
+                                  // (periodic boxes); it enters as the body acceleration -G/rho
   double dt = 1.0e-3;         // time step (fixed), or its upper bound (adaptive), s
   StepControl step_control = StepControl::kFixed;
   double cfl = 0.3;                // Courant number target for kCflAdaptive

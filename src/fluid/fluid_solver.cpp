@@ -144,7 +144,9 @@ void FluidSolver::explicit_terms(std::array<Field, 3>& out) {
   for (int c = 0; c < 3; ++c) {
     double* n = out[c].data();
     const double* uc = u[c];
-    const double g = config_.body_acceleration[c];
+    // g_b: the body acceleration and a mean pressure gradient G, -G / rho (a periodic drive).
+    const double g =
+        config_.body_acceleration[c] - config_.mean_pressure_gradient[c] / config_.density;
     for_runs(mask_.active_faces(c), [&](std::ptrdiff_t f) {
       n[f] = -kernels::skew_advection(c, u, f, s, inv_2h) +
              nu_ * kernels::laplacian(uc, f, s, ih2) + g;
