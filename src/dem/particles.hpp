@@ -11,6 +11,11 @@
 
 namespace ibdem::dem {
 
+/// How a grain moves: `free` by Newton-Euler; `fixed` never moves (v = omega = 0); `prescribed`
+/// moves at the velocity and spin it was given, held constant. The forces on fixed and
+/// prescribed grains are still computed (the drag on a held sphere), they just do not move them.
+enum class Motion : std::uint8_t { free, fixed, prescribed };
+
 struct Particles {
   // --- per-grain physical state (SI) ---
   std::vector<std::uint64_t> id;       // stable identity, unique, never reused
