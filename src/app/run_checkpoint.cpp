@@ -25,6 +25,7 @@ void for_each_particle_array(dem::Particles& p, F&& f) {
   f("p.external_torque", p.external_torque);
   f("p.insertion_time", p.insertion_time);
   f("p.quadrant", p.quadrant);
+  f("p.motion", p.motion);  // absent from checkpoints older than dem::Motion: read as empty
   f("p.x_ref", p.x_ref);
   f("p.wall_hint", p.wall_hint);
   f("p.wall_xi", p.wall_xi);
@@ -85,6 +86,8 @@ void read_grains(const io::ArchiveReader& ar, dem::DemSystem& dem, dem::Inserter
   s.particles.wall_slots = ar.read_value<std::int32_t>("dem.wall_slots");
   for_each_particle_array(s.particles, [&](const char* name, auto& v) {
     using T = typename std::decay_t<decltype(v)>::value_type;
+    // An older checkpoint has no p.motion: left empty, set_state makes every grain free.
+    if (std::string_view(name) == "p.motion" && !ar.has(name)) return;
     v = ar.read<T>(name);
   });
   s.pairs = ar.read<dem::PairHistory>("dem.pairs");

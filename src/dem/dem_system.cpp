@@ -88,7 +88,9 @@ std::uint64_t DemSystem::add_grain(const GrainInit& g) {
   const double r = g.radius > 0.0 ? g.radius : 0.5 * particle_.diameter;
   const double m = mass_of(r);
   const std::uint64_t id = next_id_++;
-  p_.push_back(id, r, m, 0.4 * m * r * r, g.x, g.v, g.omega, g.insertion_time, g.quadrant);
+  const bool fixed = g.motion == Motion::fixed;
+  p_.push_back(id, r, m, 0.4 * m * r * r, g.x, fixed ? Vec3{} : g.v, fixed ? Vec3{} : g.omega,
+               g.insertion_time, g.quadrant, g.motion);
   // Body force (gravity and buoyancy), so that the first half-kick is right (no contacts: the
   // caller places grains without overlap).
   const double volume = (4.0 / 3.0) * kPi * r * r * r;
@@ -233,9 +235,12 @@ void DemSystem::step(double dt) {
   // 1. first half-kick and drift
 #pragma omp parallel for schedule(static) reduction(max : max_d2) if (n >= kParallelMin)
   for (std::size_t i = 0; i < n; ++i) {
-    p.v[i] += (half * p.inv_mass[i]) * p.force[i];
-    p.omega[i] += (half * p.inv_inertia[i]) * p.torque[i];
-    p.x[i] += dt * p.v[i];
+    const std::uint8_t motion = p.motion[i];
+    if (motion == static_cast<std::uint8_t>(Motion::free)) {
+      p.v[i] += (half * p.inv_mass[i]) * p.force[i];
+      p.omega[i] += (half * p.inv_inertia[i]) * p.torque[i];
+    }
+    if (motion != static_cast<std::uint8_t>(Motion::fixed)) p.x[i] += dt * p.v[i];
     p.force[i] = Vec3{};  // accumulated afresh by compute_forces
     p.torque[i] = Vec3{};
     const double d2 = norm2(p.x[i] - p.x_ref[i]);
@@ -370,9 +375,11 @@ void DemSystem::compute_forces(double dt) {
   const double* inv_i = p.inv_inertia.data();
   Vec3* vel = p.v.data();
   Vec3* omg = p.omega.data();
+  const std::uint8_t* mot = p.motion.data();
   auto finish = [
     &walls, ws, near, rad, mass, force, torque, rho_f, g, ext_f, ext_t, half, inv_m, inv_i, vel,
-    omg
+    omg,
+    mot
   ](std::size_t i) __attribute__((always_inline)) {
     Vec3 f = force[i], t = torque[i];
     const double ri = rad[i];
@@ -385,8 +392,10 @@ void DemSystem::compute_forces(double dt) {
     t += ext_t[i];
     force[i] = f;
     torque[i] = t;
-    vel[i] += (half * inv_m[i]) * f;
-    omg[i] += (half * inv_i[i]) * t;
+    if (mot[i] == static_cast<std::uint8_t>(Motion::free)) {  // fixed, prescribed: held
+      vel[i] += (half * inv_m[i]) * f;
+      omg[i] += (half * inv_i[i]) * t;
+    }
   };
 
   // Pair forces by slabs (neighbor_list.hpp): even slabs, then odd slabs, each slab serially
@@ -636,10 +645,22 @@ void DemSystem::set_state(const DemState& s) {
                 " wall slots per grain, this system " + std::to_string(p_.wall_slots) +
                 " (different walls)");
   }
+  const std::size_t n = s.particles.size();
+  if (!s.particles.motion.empty() && s.particles.motion.size() != n) {
+    throw Error("DemSystem::set_state: " + std::to_string(s.particles.motion.size()) +
+                " motion entries for " + std::to_string(n) + " grains");
+  }
+  for (std::uint8_t m : s.particles.motion) {
+    if (m > static_cast<std::uint8_t>(Motion::prescribed)) {
+      throw Error("DemSystem::set_state: unknown grain motion " + std::to_string(m));
+    }
+  }
   time_ = s.time;
   step_count_ = s.step_count;
   next_id_ = s.next_id;
   p_ = s.particles;
+  // A state written before Particles::motion existed: every grain free.
+  if (p_.motion.empty()) p_.motion.assign(n, static_cast<std::uint8_t>(Motion::free));
   pending_ = s.pairs;
   list_valid_ = false;
   ++layout_version_;

@@ -14,6 +14,9 @@
 //      (buoyancy -rho_f V g as in the paper, §2; F_ext/T_ext held from the fluid coupling)
 //   4. v += dt/2 F/m,  w += dt/2 T/I,  t += dt
 // Spheres need no orientation, so none is kept.
+// Grains whose Motion (particles.hpp) is not `free` skip both kicks: a fixed grain (v = w = 0)
+// stays where it is, a prescribed one drifts at its constant v (x += dt v, w held). Their forces
+// (3.) are computed and stored all the same, and act on the free grains they touch.
 //
 // Contacts. Pair (i, j): n = (x_i - x_j)/|x_i - x_j|, overlap r_i + r_j - |x_i - x_j|,
 // R* = r_i r_j/(r_i + r_j), m* = m_i m_j/(m_i + m_j), contact velocity
@@ -71,9 +74,10 @@ struct PeriodicBox {
 /// What a grain is created with (DemSystem::add_grain).
 struct GrainInit {
   Vec3 x, v, omega;
-  double radius = 0.0;          // m; <= 0: ParticleConfig diameter / 2
-  double insertion_time = 0.0;  // s (recorded; the grain exists from the call on)
-  int quadrant = -1;            // inlet quadrant 0..3, -1 if none
+  double radius = 0.0;           // m; <= 0: ParticleConfig diameter / 2
+  double insertion_time = 0.0;   // s (recorded; the grain exists from the call on)
+  int quadrant = -1;             // inlet quadrant 0..3, -1 if none
+  Motion motion = Motion::free;  // fixed: v, omega are zeroed; prescribed: v, omega held
 };
 
 /// Which end of the pipe a grain left by.
@@ -142,6 +146,7 @@ class DemSystem {
 
   /// Add one grain; returns its id. Its force starts as its body force (the caller places it
   /// without overlap). Invalidates the neighbour list (rebuilt at the next step, springs kept).
+  /// g.motion: fixed zeroes g.v and g.omega; prescribed keeps them for good (Motion).
   std::uint64_t add_grain(const GrainInit& g);
   /// Remove grains whose centre is past the pipe's outlet plane, or before its inlet plane
   /// (left backwards); appends one record each to `out`; returns how many. No pipe: returns 0.
@@ -188,7 +193,8 @@ class DemSystem {
   const std::optional<PeriodicBox>& box() const { return box_; }
 
   DemState state() const;
-  /// Restore a state() of a system built with the same configuration and walls.
+  /// Restore a state() of a system built with the same configuration and walls. A state whose
+  /// particles.motion is empty (written before the field existed) restores all grains free.
   void set_state(const DemState& s);
 
  private:

@@ -22,6 +22,7 @@ void for_each_array(Particles& a, Particles& b, F&& f) {
   f(a.external_torque, b.external_torque);
   f(a.insertion_time, b.insertion_time);
   f(a.quadrant, b.quadrant);
+  f(a.motion, b.motion);
   f(a.x_ref, b.x_ref);
   f(a.wall_hint, b.wall_hint);
 }
@@ -30,7 +31,7 @@ void for_each_array(Particles& a, Particles& b, F&& f) {
 
 void Particles::push_back(std::uint64_t id_, double radius_, double mass_, double inertia,
                           const Vec3& x_, const Vec3& v_, const Vec3& omega_,
-                          double insertion_time_, int quadrant_) {
+                          double insertion_time_, int quadrant_, Motion motion_) {
   id.push_back(id_);
   radius.push_back(radius_);
   mass.push_back(mass_);
@@ -45,6 +46,7 @@ void Particles::push_back(std::uint64_t id_, double radius_, double mass_, doubl
   external_torque.push_back(Vec3{});
   insertion_time.push_back(insertion_time_);
   quadrant.push_back(quadrant_);
+  motion.push_back(static_cast<std::uint8_t>(motion_));
   x_ref.push_back(x_);
   wall_hint.push_back(0);
   for (int k = 0; k < wall_slots; ++k) wall_xi.push_back(Vec3{});

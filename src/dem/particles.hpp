@@ -14,6 +14,11 @@ namespace ibdem::dem {
 /// How a grain moves: `free` by Newton-Euler; `fixed` never moves (v = omega = 0); `prescribed`
 /// moves at the velocity and spin it was given, held constant. The forces on fixed and
 /// prescribed grains are still computed (the drag on a held sphere), they just do not move them.
+/// Exactly (DemSystem::step): a fixed grain's x is never changed and its v, omega are zeroed at
+/// add_grain; a prescribed grain keeps the v, omega it was added with, x += dt v each step, no
+/// orientation is kept. Contacts with such a grain use the same formulas as between free grains
+/// (m* from both masses), as LIGGGHTS' fix freeze does. Stored as its underlying value in
+/// Particles::motion (0 free, 1 fixed, 2 prescribed).
 enum class Motion : std::uint8_t { free, fixed, prescribed };
 
 struct Particles {
@@ -33,6 +38,7 @@ struct Particles {
   std::vector<Vec3> external_torque;   // idem, N m
   std::vector<double> insertion_time;  // s
   std::vector<int> quadrant;           // inlet quadrant 0..3 (Inserter), -1 if not inserted by it
+  std::vector<std::uint8_t> motion;    // Motion of the grain, as its underlying value
 
   // --- engine bookkeeping (needed for a bit-identical restart; do not edit) ---
   int wall_slots = 0;          // wall contacts per grain: [pipe if any] then each plane
@@ -45,7 +51,9 @@ struct Particles {
 
   /// Append one grain (all arrays grow by one; wall springs zero).
   void push_back(std::uint64_t id_, double radius_, double mass_, double inertia, const Vec3& x_,
-                 const Vec3& v_, const Vec3& omega_, double insertion_time_, int quadrant_);
+                 const Vec3& v_, const Vec3& omega_, double insertion_time_, int quadrant_,
+                 Motion motion_ = Motion::free);
+  Motion motion_of(std::size_t i) const { return static_cast<Motion>(motion[i]); }
   /// Keep the grains with keep[i] != 0, in their order (stable compaction).
   void compact(const std::vector<unsigned char>& keep);
   /// Reorder: new slot k holds old grain order[k]; `scratch` is reused storage.
