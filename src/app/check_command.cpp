@@ -8,6 +8,7 @@
 #include <string>
 
 #include "app/preflight.hpp"
+#include "app/run_domain.hpp"
 #include "core/constants.hpp"
 #include "fluid/pipe_grid.hpp"
 #include "geometry/pipe_path.hpp"
@@ -47,6 +48,42 @@ std::string human_seconds(double s) {
   if (s >= 3600.0) return g(s / 3600.0) + " h";
   if (s >= 60.0) return g(s / 60.0) + " min";
   return g(s) + " s";
+}
+
+std::string vec_g(const Vec3& v) { return "[" + g(v.x) + ", " + g(v.y) + ", " + g(v.z) + "]"; }
+
+// The grid, the faces, the walls and the placed grains of a box domain, and the estimates.
+void box_domain_summary(const io::Case& c, const PreflightReport& pre, std::ostream& out) {
+  const RunDomain d = make_run_domain(c);
+  const double h = io::cell_size(c);
+  const std::array<int, 3> n = io::box_cells(c);
+  out << "\nBox domain (" << (io::solves_fluid(c) ? "the fluid solved" : "the fluid not solved")
+      << "):\n";
+  row(out, "corners", vec_g(d.lower) + " - " + vec_g(d.upper) + " m");
+  row(out, "cells of h = " + g(h) + " m",
+      std::to_string(n[0]) + " x " + std::to_string(n[1]) + " x " + std::to_string(n[2]) + " = " +
+          g(static_cast<double>(n[0]) * n[1] * n[2]));
+  const char* names[3][2] = {{"x low", "x high"}, {"y low", "y high"}, {"z low", "z high"}};
+  std::string faces;
+  for (int a = 0; a < 3; ++a)
+    for (int side = 0; side < 2; ++side)
+      faces += std::string(faces.empty() ? "" : ", ") + names[a][side] + " " +
+               grid::to_string(c.domain.faces[a][side]);
+  row(out, "faces", faces);
+  row(out, "plane walls for the grains", std::to_string(d.planes.size()),
+      "(the box's wall faces and domain.planes)");
+  row(out, "grains placed at t = 0", std::to_string(pre.initial_grains));
+  const double nu = c.fluid.viscosity / c.fluid.density, dt = c.time.fluid_step;
+  row(out, "viscous number nu dt / h^2", g(nu * dt / (h * h)), "(limit 1/12)");
+  row(out, "DEM step", g(c.time.dem_step()) + " s",
+      "(t_c grain-grain at 0.1 m/s " + g(io::hertz_time_grain_grain(c, 0.1)) + " s)");
+  const Estimate& est = pre.estimate;
+  row(out, "memory, total", human_bytes(est.memory_total()));
+  row(out, "fluid steps, DEM steps", g(est.fluid_steps) + ", " + g(est.dem_steps));
+  if (!pre.warnings.empty()) {
+    out << "\nWarnings:\n";
+    for (const std::string& w : pre.warnings) out << "  - " << w << "\n";
+  }
 }
 
 }  // namespace
@@ -94,9 +131,9 @@ int check_command(const io::Case& c, std::ostream& out) {
   out << "\nDimensionless groups (U = " << g(u) << " m/s, the "
       << (c.inlet.schedule.empty() ? "inlet velocity" : "largest scheduled inlet velocity")
       << "):\n";
-  row(out, "D/d", g(big_d / d));
+  if (io::is_pipe(c)) row(out, "D/d", g(big_d / d));
   row(out, "density ratio S = rho_s/rho_f", g(s_ratio));
-  row(out, "pipe Re = rho_f U D / mu_f", g(re_pipe));
+  if (io::is_pipe(c)) row(out, "pipe Re = rho_f U D / mu_f", g(re_pipe));
   row(out, "particle Re_p = rho_f U d / mu_f", g(re_p));
   row(out, "Stokes number St = S Re_p / 9", g(s_ratio * re_p / 9.0));
 
@@ -120,6 +157,10 @@ int check_command(const io::Case& c, std::ostream& out) {
   row(out, "DEM step / t_c at max_impact_speed", g(dt_dem / tc_min), "(limit 0.2)");
   row(out, "DEM step / T_R", g(dt_dem / t_r), "(paper §2.2 aims at < 0.1)");
 
+  if (!io::is_pipe(c)) {
+    box_domain_summary(c, pre, out);
+    return 0;
+  }
   out << "\nFluid grid ("
       << (c.coupling.mode == io::CouplingMode::none
               ? "coupling.mode = \"none\": not solved, estimates only"

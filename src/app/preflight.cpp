@@ -9,7 +9,11 @@
 #include <optional>
 #include <sstream>
 
+#include "app/initial_grains.hpp"
+#include "app/run_domain.hpp"
+#include "app/run_outputs.hpp"
 #include "app/start_source.hpp"
+#include "app/stop_conditions.hpp"
 #include "core/constants.hpp"
 #include "core/error.hpp"
 #include "fluid/pipe_grid.hpp"
@@ -43,7 +47,7 @@ std::optional<double> read_bytes(const char* path) {
 
 }  // namespace
 
-Estimate estimate(const io::Case& c) {
+Estimate estimate(const io::Case& c, double placed_grains) {
   using R = EstimateRates;
   Estimate e;
   const geometry::PipePath pipe(c.pipe);
@@ -53,7 +57,17 @@ Estimate estimate(const io::Case& c) {
   const Vec3 ext = box.hi - box.lo;
   e.box_cells = std::ceil(ext.x / h) * std::ceil(ext.y / h) * std::ceil(ext.z / h);
   e.solver_entries = e.box_cells;
-  if (io::solves_fluid(c)) {
+  if (!io::is_pipe(c)) {
+    // A box: every cell is fluid; two ghost layers on every side.
+    const std::array<int, 3> n = io::box_cells(c);
+    e.fluid_cells = e.box_cells = static_cast<double>(n[0]) * n[1] * n[2];
+    e.solver_entries = (n[0] + 4.0) * (n[1] + 4.0) * (n[2] + 4.0);
+    if (io::solves_fluid(c))
+      e.memory_fluid =
+          R::bytes_per_solver_entry * e.solver_entries +
+          (std::isfinite(c.output.average_start) ? R::bytes_per_averaged_cell * e.fluid_cells
+                                                 : 0.0);
+  } else if (io::solves_fluid(c)) {
     // The solver's own box (fluid/pipe_grid.hpp, padded to 16s, one ghost layer): dimensions
     // only, nothing allocated. validate() has bounded the cell count.
     const fluid::PipeGrid pg = fluid::make_pipe_grid(pipe, h);
@@ -65,10 +79,12 @@ Estimate estimate(const io::Case& c) {
   }
   // Grains in the pipe: Gamma times the residence time L/U, within the insertion window.
   const auto& ins = c.insertion;
+  // Plus the grains the case places at the start.
   const double residence = length / c.inlet.max_velocity();
   const double window = std::max(0.0, std::min(ins.end_time, c.time.end) - ins.start_time);
-  e.grains =
-      c.coupling.mode == io::CouplingMode::fluid ? 0.0 : ins.rate * std::min(residence, window);
+  e.grains = c.coupling.mode == io::CouplingMode::fluid
+                 ? 0.0
+                 : ins.rate * std::min(residence, window) + placed_grains;
   e.memory_grains = R::bytes_per_grain * e.grains;
   e.fluid_steps = static_cast<double>(io::fluid_step_count(c));
   e.dem_steps = e.fluid_steps * c.time.dem_substeps;
@@ -130,12 +146,24 @@ constexpr double kLightestStableDensityRatio = 0.3;
 std::vector<std::string> stability_warnings(const io::Case& c) {
   std::vector<std::string> w;
   if (!io::solves_fluid(c)) return w;
-  const double u = c.inlet.max_velocity(), h = io::cell_size(c);
+  // The velocity scale: the inlet's, or in a box without an inflow face the initial fluid
+  // velocity (none: a closed or periodic box driven by its grains or a body force, whose speed
+  // the case does not state; no step warning then).
+  double u = c.inlet.max_velocity();
+  if (!io::is_pipe(c)) {
+    bool inflow = false;
+    for (const auto& axis : c.domain.faces)
+      for (auto k : axis) inflow = inflow || k == grid::BoxFaceKind::kInflow;
+    if (!inflow) u = norm(c.initial.fluid_velocity);
+  }
+  const double h = io::cell_size(c);
   const double nu = c.fluid.viscosity / c.fluid.density;
   const double pe = u * h / nu;
   const double courant = 2.0 * u * c.time.fluid_step / h;
   const auto& largest = kFluidStable[std::size(kFluidStable) - 1];
-  if (c.fluid.step_control == fluid::StepControl::kFixed) {
+  if (!(u > 0.0)) {
+    // no velocity scale: nothing to compare with the measured range
+  } else if (c.fluid.step_control == fluid::StepControl::kFixed) {
     const StableCourant* row = nullptr;
     double limit = 0.0;
     for (std::size_t k = 0; k < std::size(kFluidStable); ++k)
@@ -176,7 +204,12 @@ std::vector<std::string> stability_warnings(const io::Case& c) {
 PreflightReport preflight(const io::Case& c) {
   io::validate(c);
   PreflightReport r;
-  r.estimate = estimate(c);
+  // The domain and the grains the case places (the file read, each grain inside, no overlap),
+  // as the run builds them.
+  const RunDomain domain = make_run_domain(c);
+  r.initial_grains = initial_grains(c, domain).size();
+  StopConditions::check_column(c.stop.steady, RunOutputs::series_header());
+  r.estimate = estimate(c, static_cast<double>(r.initial_grains));
   r.memory = available_memory();
   const double need = r.estimate.memory_total();
   if (need > r.memory.bytes)

@@ -47,7 +47,8 @@ struct EstimateRates {
   static constexpr double seconds_per_particle_step = 1e-6;  // one DEM step of one grain
 };
 
-Estimate estimate(const io::Case& c);
+/// `placed_grains`: the grains the case places at the start (initial_grains).
+Estimate estimate(const io::Case& c, double placed_grains = 0.0);
 
 /// The memory this process may use, bytes, and where that figure comes from: the smallest of
 /// MemAvailable (/proc/meminfo), the cgroup's memory.max less memory.current (a batch job's or a
@@ -63,6 +64,7 @@ struct PreflightReport {
   MemoryLimit memory;
   std::vector<std::string> warnings;  // outside the measured stability range, each with a remedy
   std::optional<StartSource> start;   // initial.from, read and checked: the run starts from it
+  std::size_t initial_grains = 0;     // grains the case places at t = 0 (app/initial_grains.hpp)
 };
 
 /// Steps 1-4 above. Throws InputError for a rule of the case or of initial.from, ResourceError

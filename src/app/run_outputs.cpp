@@ -39,10 +39,16 @@ const std::vector<std::string> kSeriesHeader = {"time",
                                                 "max_divergence"};
 const std::vector<std::string> kExitsHeader = {
     "time", "id", "x", "y", "z", "vx", "vy", "vz", "end", "insertion_time", "quadrant"};
+const std::vector<std::string> kContactsHeader = {"time", "kind", "id_i", "id_j", "overlap", "px",
+                                                  "py",   "pz",   "nx",   "ny",   "nz",      "fnx",
+                                                  "fny",  "fnz",  "ftx",  "fty",  "ftz"};
 
 }  // namespace
 
-RunOutputs::RunOutputs(const io::Case& c, fs::path out) : case_(c), out_(std::move(out)) {}
+RunOutputs::RunOutputs(const io::Case& c, fs::path out, Vec3 box_lo, Vec3 box_hi)
+    : case_(c), out_(std::move(out)), box_lo_(box_lo), box_hi_(box_hi) {}
+
+const std::vector<std::string>& RunOutputs::series_header() { return kSeriesHeader; }
 
 void RunOutputs::open(bool restarting, double t, std::uint64_t exits_recorded) {
   if (restarting) {
@@ -51,6 +57,8 @@ void RunOutputs::open(bool restarting, double t, std::uint64_t exits_recorded) {
     // cut by time could disagree with the counters by a rounding of the clock).
     exits_csv_.emplace(
         io::CsvSeries::reopen_rows(out_ / "exits.csv", kExitsHeader, exits_recorded));
+    if (case_.output.contacts)
+      contacts_csv_.emplace(io::CsvSeries::reopen(out_ / "contacts.csv", kContactsHeader, t));
     if (case_.coupling.mode != io::CouplingMode::fluid) {
       particles_pvd_.emplace(io::PvdSeries::reload(out_ / "particles.pvd", t));
       contacts_pvd_.emplace(io::PvdSeries::reload(out_ / "contacts.pvd", t));
@@ -62,6 +70,7 @@ void RunOutputs::open(bool restarting, double t, std::uint64_t exits_recorded) {
   } else {
     series_.emplace(out_ / "series.csv", kSeriesHeader);
     exits_csv_.emplace(out_ / "exits.csv", kExitsHeader);
+    if (case_.output.contacts) contacts_csv_.emplace(out_ / "contacts.csv", kContactsHeader);
     if (case_.coupling.mode != io::CouplingMode::fluid) {
       particles_pvd_.emplace(out_ / "particles.pvd");
       contacts_pvd_.emplace(out_ / "contacts.pvd");
@@ -108,21 +117,25 @@ void RunOutputs::write(const Snapshot& s) {
   // The fluid: pressure drop between the cell layers next to the inlet and the outlet planes
   // (h/2 inside them), kinetic energy, volume fluxes through the two planes (along the flow),
   // and the last step's solver figures.
+  // A box without an inflow (or outflow) face has no inlet (outlet) plane: those columns NaN.
   std::vector<io::CsvSeries::Value> fluid_cols(9, nan);
   if (s.fluid) {
     const fluid::FluidSolver& f = *s.fluid;
     const grid::Grid& g = f.grid();
     const fluid::BoxSide in = s.fluid_grid->inlet, out = s.fluid_grid->outlet;
-    const double p_in = f.plane_mean_pressure(in.axis, in.side == 0 ? 0 : g.n(in.axis) - 1);
-    const double p_out = f.plane_mean_pressure(out.axis, out.side == 0 ? 0 : g.n(out.axis) - 1);
-    const double q_in = f.flow_rate(in.axis, in.side == 0 ? 0 : g.n(in.axis));
-    const double q_out = f.flow_rate(out.axis, out.side == 0 ? 0 : g.n(out.axis));
+    const bool has_in = in.axis >= 0, has_out = out.axis >= 0;
+    const double p_in =
+        has_in ? f.plane_mean_pressure(in.axis, in.side == 0 ? 0 : g.n(in.axis) - 1) : nan;
+    const double p_out =
+        has_out ? f.plane_mean_pressure(out.axis, out.side == 0 ? 0 : g.n(out.axis) - 1) : nan;
+    const double q_in = has_in ? f.flow_rate(in.axis, in.side == 0 ? 0 : g.n(in.axis)) : nan;
+    const double q_out = has_out ? f.flow_rate(out.axis, out.side == 0 ? 0 : g.n(out.axis)) : nan;
     const fluid::StepReport& r = f.last_report();
     const bool stepped = s.stats.substeps > 0;
     fluid_cols = {p_in - p_out,
                   f.kinetic_energy(),
-                  in.side == 0 ? q_in : -q_in,
-                  out.side == 1 ? q_out : -q_out,
+                  has_in && in.side == 1 ? -q_in : q_in,
+                  has_out && out.side == 0 ? -q_out : q_out,
                   stepped ? s.stats.dt : nan,
                   s.stats.substeps,
                   s.stats.poisson_iterations,
@@ -145,8 +158,24 @@ void RunOutputs::write(const Snapshot& s) {
                                            s.dem.kinetic_energy()};
   row.insert(row.end(), fluid_cols.begin() + 1, fluid_cols.end());
   series_->append(row);
+  row_ = std::move(row);
   if (case_.coupling.mode == io::CouplingMode::fluid) return;  // no grains: no particle files
   if (s.wear) write_wall_wear(*s.wear);
+  if (contacts_csv_) {
+    // Every contact: kind 0 grain-grain (id_j the other grain), 1 the pipe wall (id_j -1),
+    // 2 a plane wall (id_j its index in the domain's planes); forces on grain i.
+    s.dem.contacts(contacts_);
+    for (const auto& ci : contacts_) {
+      const bool pair = ci.kind == dem::ContactKind::grain_grain;
+      const std::int64_t kind = pair ? 0 : (ci.kind == dem::ContactKind::pipe_wall ? 1 : 2);
+      const std::int64_t j = pair ? static_cast<std::int64_t>(p.id[ci.j])
+                                  : (kind == 1 ? -1 : static_cast<std::int64_t>(ci.j));
+      contacts_csv_->append({t, kind, p.id[ci.i], j, ci.overlap, ci.point.x, ci.point.y, ci.point.z,
+                             ci.normal.x, ci.normal.y, ci.normal.z, ci.normal_force.x,
+                             ci.normal_force.y, ci.normal_force.z, ci.tangential_force.x,
+                             ci.tangential_force.y, ci.tangential_force.z});
+    }
+  }
 
   const auto step = static_cast<std::int64_t>(s.step);
   char name[64];
@@ -202,9 +231,8 @@ void RunOutputs::write(const Snapshot& s) {
   if (case_.output.dump) {
     io::LammpsDumpFrame f;
     f.step = step;
-    const auto box = s.dem.pipe()->bounding_box();
-    f.box_lo = box.lo;
-    f.box_hi = box.hi;
+    f.box_lo = box_lo_;
+    f.box_hi = box_hi_;
     std::vector<std::int64_t> ids(p.id.begin(), p.id.end());
     f.id = io::Column("id", std::span<const std::int64_t>(ids));
     f.position = p.x;
@@ -239,6 +267,11 @@ void RunOutputs::write_wall_wear(const dem::WallWear& w) const {
   write_file_atomically(out_ / "wall_wear.csv", text);
 }
 
+// The slice's plane: y = 0 through a pipe (the elbow's plane of symmetry), the mid-plane of a box.
+double RunOutputs::slice_plane_y() const {
+  return io::is_pipe(case_) ? 0.0 : 0.5 * (box_lo_.y + box_hi_.y);
+}
+
 void RunOutputs::write_fluid(const Snapshot& s, const FluidAverages& averages, bool images,
                              bool means) {
   if (!case_.output.vtk) return;
@@ -251,13 +284,13 @@ void RunOutputs::write_fluid(const Snapshot& s, const FluidAverages& averages, b
     write_cell_fields(out_ / name, box, t);
     fluid_pvd_->add(t, name);
     std::snprintf(name, sizeof name, "vtk/fluid_y0_%09lld.vti", step);
-    write_cell_fields(out_ / name, slice_y(box, 0.0), t);
+    write_cell_fields(out_ / name, slice_y(box, slice_plane_y()), t);
     fluid_y0_pvd_->add(t, name);
   }
   if (!means || averages.samples() == 0) return;
   const CellFields mean = averages.mean(*s.fluid);
   write_cell_fields(out_ / "fluid_mean.vti", mean, t, "mean_");
-  write_cell_fields(out_ / "fluid_mean_y0.vti", slice_y(mean, 0.0), t, "mean_");
+  write_cell_fields(out_ / "fluid_mean_y0.vti", slice_y(mean, slice_plane_y()), t, "mean_");
 }
 
 }  // namespace ibdem::app

@@ -44,8 +44,9 @@ class RunOutputs {
     const dem::WallWear* wear = nullptr;  // null: no wall-wear sums
   };
 
-  /// The outputs of case `c` in folder `out` (nothing is opened yet).
-  RunOutputs(const io::Case& c, std::filesystem::path out);
+  /// The outputs of case `c` in folder `out` (nothing is opened yet); `box`: the domain's
+  /// bounding box (the dump's box bounds).
+  RunOutputs(const io::Case& c, std::filesystem::path out, Vec3 box_lo = {}, Vec3 box_hi = {});
 
   /// Open the series: afresh, or (restarting at time t) cut back to t, exits.csv to the
   /// `exits_recorded` rows the checkpoint counted (exit times fall inside DEM sub-steps, so a
@@ -61,13 +62,19 @@ class RunOutputs {
   void write_fluid(const Snapshot& s, const FluidAverages& averages, bool images, bool means);
   /// wall_wear.csv, whole.
   void write_wall_wear(const dem::WallWear& wear) const;
+  /// series.csv's columns, and the row the last write() appended.
+  static const std::vector<std::string>& series_header();
+  const std::vector<io::CsvSeries::Value>& last_row() const { return row_; }
 
  private:
   const io::Case& case_;
   std::filesystem::path out_;
-  std::optional<io::CsvSeries> series_, exits_csv_;
+  Vec3 box_lo_, box_hi_;
+  std::optional<io::CsvSeries> series_, exits_csv_, contacts_csv_;
+  std::vector<io::CsvSeries::Value> row_;
   std::optional<io::PvdSeries> particles_pvd_, contacts_pvd_, fluid_pvd_, fluid_y0_pvd_;
   std::vector<dem::ContactInfo> contacts_;  // scratch
+  double slice_plane_y() const;
 };
 
 }  // namespace ibdem::app

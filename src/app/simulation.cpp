@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "app/initial_grains.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "fluid/resample.hpp"
@@ -30,24 +31,30 @@ std::atomic<bool> g_stop_requested{false};
 void Simulation::request_stop() { g_stop_requested.store(true); }
 
 Simulation::Simulation(const io::Case& c, fs::path out, Log& log)
-    : case_(c), case_text_(io::to_toml(c)), out_(std::move(out)), log_(log), outputs_(c, out_) {
+    : case_(c),
+      case_text_(io::to_toml(c)),
+      out_(std::move(out)),
+      log_(log),
+      domain_(make_run_domain(c)),
+      outputs_(c, out_, domain_.lower, domain_.upper),
+      traces_(c, out_),
+      stop_(c.stop) {
+  StopConditions::check_column(c.stop.steady, RunOutputs::series_header());
   // The step counts, by the rules validate() checks (io/config/case.hpp); 0: none.
   steps_total_ = io::fluid_step_count(c);
   steps_per_output_ = io::steps_per_interval(c, c.output.every, "output.every");
   steps_per_checkpoint_ =
       io::steps_per_interval(c, c.output.checkpoint_every, "output.checkpoint_every");
-  geometry::PipePath pipe(c.pipe);
-  dem_ = std::make_unique<dem::DemSystem>(c.particles, c.wall, c.contact, c.dem, pipe);
+  dem_ = domain_.make_dem(c);
   if (io::solves_fluid(c)) {
-    // The fluid over the pipe ("fluid": alone, [insertion] ignored; "resolved": with the grains).
-    pipe_ = std::make_unique<geometry::PipePath>(c.pipe);
-    fluid_grid_ = fluid::make_pipe_grid(*pipe_, io::cell_size(c));
-    fluid_ = std::make_unique<fluid::FluidSolver>(fluid_grid_->grid, fluid::pipe_level_set(*pipe_),
-                                                  fluid_config(c, fluid_grid_->inlet_area));
+    // The fluid over the domain ("fluid": alone, [insertion] ignored; "resolved": with the
+    // grains).
+    fluid_ = std::make_unique<fluid::FluidSolver>(domain_.fluid_grid.grid, domain_.level_set(),
+                                                  fluid_config(c, domain_.fluid_grid.inlet_area));
     averages_ = std::make_unique<FluidAverages>(*fluid_);
     steps_per_fluid_output_ = io::steps_per_interval(c, c.output.fluid_every, "output.fluid_every");
     average_first_step_ = io::average_first_step(c);
-    const grid::Grid& g = fluid_grid_->grid;
+    const grid::Grid& g = domain_.fluid_grid.grid;
     log_.info("fluid grid: " + std::to_string(g.n(0)) + " x " + std::to_string(g.n(1)) + " x " +
               std::to_string(g.n(2)) + " cells of h = " + io::format_number(g.h()) + " m, " +
               std::to_string(fluid_->fluid_cells()) + " fluid cells, " +
@@ -72,7 +79,8 @@ Simulation::Simulation(const io::Case& c, fs::path out, Log& log)
     wear_ = std::make_unique<dem::WallWear>(*dem_->pipe());
   dem_hooks_.after_step = [this](dem::DemSystem& d, double h) {
     if (wear_) wear_->accumulate(d, h);
-    d.remove_exited(exits_);
+    domain_.remove_exited(d, exits_);
+    traces_.sample(d);
   };
   fs::create_directories(out_);
   fs::create_directories(out_ / "vtk");
@@ -91,6 +99,7 @@ void Simulation::write_checkpoint() {
   {
     io::ArchiveWriter ar(file, case_text_);
     write_run_state(ar, counters(), parts());
+    ar.write("stop.window", stop_.history());
     ar.commit();
   }
   store.commit(file, 3);
@@ -155,6 +164,7 @@ void Simulation::restore(const fs::path& state_file) {
               " s (it agrees with the checkpoint's up to then)");
   RunCounters n;
   const bool wear_found = read_run_state(ar, n, parts());
+  if (ar.has("stop.window")) stop_.set_history(ar.read<double>("stop.window"));
   fluid_step_ = n.fluid_step;
   exited_outlet_ = n.exited_outlet;
   exited_inlet_ = n.exited_inlet;
@@ -183,8 +193,8 @@ void Simulation::start_from(const StartSource& from) {
   if (fluid_) {
     fluid::FluidState f = fluid_->state();
     if (ar.has(kFluidU[0])) {
-      const fluid::PipeGrid g0 =
-          fluid::make_pipe_grid(geometry::PipePath(src.pipe), io::cell_size(src));
+      const RunDomain d0 = make_run_domain(src);
+      const fluid::PipeGrid& g0 = d0.fluid_grid;
       std::array<std::vector<double>, 3> u0;
       for (int c = 0; c < 3; ++c) u0[c] = ar.read<double>(kFluidU[c]);
       fluid_->set_velocity(
@@ -198,8 +208,18 @@ void Simulation::start_from(const StartSource& from) {
     fluid_->set_state(f);
   }
   fluid_step_ = from.step;
+  started_from_ = true;
   log_.info("initial.from: " + fs::absolute(state_file).string() + ", t = " +
             io::format_number(t0) + " s, " + std::to_string(dem_->particles().size()) + " grains");
+}
+
+// A fresh run at t = 0: the grains the case places and the fluid's initial velocity.
+void Simulation::place_initial() {
+  const std::vector<io::GrainSpec> grains = initial_grains(case_, domain_);
+  place_grains(*dem_, grains);
+  if (!grains.empty()) log_.info("initial grains: " + std::to_string(grains.size()) + " placed");
+  const Vec3 u0 = case_.initial.fluid_velocity;
+  if (fluid_ && norm(u0) > 0.0) fluid_->set_velocity([u0](int c, const Vec3&) { return u0[c]; });
 }
 
 // --- outputs -----------------------------------------------------------------------------------
@@ -224,7 +244,7 @@ RunOutputs::Snapshot Simulation::snapshot() const {
           exited_outlet_,
           exited_inlet_,
           fluid_.get(),
-          fluid_grid_ ? &*fluid_grid_ : nullptr,
+          fluid_ ? &domain_.fluid_grid : nullptr,
           {poisson_iterations_, fluid_substeps_, fluid_dt_},
           wear_.get()};
 }
@@ -277,8 +297,11 @@ const fluid::StepReport& Simulation::solver_step(double dt_max) {
 
 bool Simulation::run() {
   const double dt_f = case_.time.fluid_step;
+  if (!restored_ && !started_from_) place_initial();
   outputs_.open(restored_, time(), exited_outlet_ + exited_inlet_);
+  traces_.open(restored_, time());
   if (!restored_) {
+    traces_.sample(*dem_, true);
     outputs_.write(snapshot());
     if (fluid_) {
       const bool images = steps_per_fluid_output_ > 0;
@@ -303,9 +326,13 @@ bool Simulation::run() {
     if (fluid_ && fluid_step_ >= average_first_step_) averages_->accumulate(*fluid_);
     dem_->set_time(time());  // whole fluid steps: no drift between DEM and fluid clocks
     if (!exits_.empty()) record_exits();
-    // 3. outputs and checkpoints.
-    const bool end = fluid_step_ == steps_total_;
-    if (every(steps_per_output_) || end) outputs_.write(snapshot());
+    // 3. outputs, the stop conditions at an output instant, and checkpoints.
+    bool end = fluid_step_ == steps_total_;
+    if (every(steps_per_output_) || end) {
+      outputs_.write(snapshot());
+      stop_reason_ = stop_.test(time(), RunOutputs::series_header(), outputs_.last_row(), *dem_);
+      end = end || !stop_reason_.empty();
+    }
     if (fluid_ && (every(steps_per_fluid_output_) || end)) {
       const bool images = steps_per_fluid_output_ > 0;
       outputs_.write_fluid(snapshot(), *averages_, images, images || end);
@@ -317,6 +344,10 @@ bool Simulation::run() {
       log_.info("stopped on request at t = " + io::format_number(time()) +
                 " s; continue with --restart " + out_.string());
       return false;
+    }
+    if (!stop_reason_.empty()) {
+      log_.info("stop condition at t = " + io::format_number(time()) + " s: " + stop_reason_);
+      break;
     }
   }
   progress.finish(time(), static_cast<long>(fluid_step_ - first));

@@ -19,9 +19,12 @@
 #include <vector>
 
 #include "app/fluid_fields.hpp"
+#include "app/grain_traces.hpp"
 #include "app/run_checkpoint.hpp"
+#include "app/run_domain.hpp"
 #include "app/run_outputs.hpp"
 #include "app/start_source.hpp"
+#include "app/stop_conditions.hpp"
 #include "core/log.hpp"
 #include "coupling/dem_coupling.hpp"
 #include "dem/dem_system.hpp"
@@ -53,9 +56,13 @@ class Simulation {
   /// divergence-free). Exits are counted from this run's start.
   void start_from(const StartSource& from);
 
-  /// Advance to time.end (or until a stop is requested), writing outputs and checkpoints.
+  /// Advance to time.end, or until a [stop] condition holds at an output instant (then the
+  /// run ends as at time.end: last outputs and checkpoint, reason in the log), or until a stop
+  /// is requested. A fresh run first places the case's initial grains and fluid velocity.
   /// Returns false if stopped early by request_stop().
   bool run();
+  /// Why the run ended before time.end by a [stop] condition ("" if it did not).
+  const std::string& stop_reason() const { return stop_reason_; }
 
   /// Ask run() to write a checkpoint and return at the end of the current fluid step
   /// (async-signal-safe: only sets a flag).
@@ -78,11 +85,18 @@ class Simulation {
   void advance_fluid();
   const fluid::StepReport& solver_step(double dt_max);
 
+  void place_initial();
+
   io::Case case_;
   std::string case_text_;
   std::filesystem::path out_;
   Log& log_;
+  RunDomain domain_;    // the pipe or the box, the grains' walls
   RunOutputs outputs_;  // what is written (this class says when)
+  GrainTraces traces_;  // traces.csv (sampled in the DEM phase)
+  StopConditions stop_;
+  std::string stop_reason_;
+  bool started_from_ = false;  // start_from() was called
   std::unique_ptr<dem::DemSystem> dem_;
   std::unique_ptr<dem::Inserter> inserter_;
   std::uint64_t fluid_step_ = 0;  // fluid steps taken: t = fluid_step_ * time.fluid_step
@@ -91,9 +105,7 @@ class Simulation {
   std::vector<dem::ExitRecord> exits_;
   bool restored_ = false;
 
-  // The fluid (coupling.mode = "fluid"); the pipe outlives the solver's level set.
-  std::unique_ptr<geometry::PipePath> pipe_;
-  std::optional<fluid::PipeGrid> fluid_grid_;
+  // The fluid (coupling.mode "fluid" or "resolved"), on domain_'s grid and level set.
   std::unique_ptr<fluid::FluidSolver> fluid_;
   std::unique_ptr<FluidAverages> averages_;
   std::uint64_t steps_per_fluid_output_ = 0;  // 0: no fluid images

@@ -43,6 +43,7 @@ StartSource resolve_start_source(const io::Case& c) {
   a.output = b.output;
   a.analysis = b.analysis;
   a.initial = b.initial;
+  a.stop = b.stop;
   for (const io::SchemaEntry& e : io::case_schema())
     if (e.write(a) != e.write(b))
       throw InputError(key, s.state_file.string(),

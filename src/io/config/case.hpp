@@ -15,8 +15,10 @@
 
 #include "coupling/coupling_options.hpp"
 #include "dem/dem_config.hpp"
+#include "dem/particles.hpp"
 #include "fluid/fluid_config.hpp"
 #include "geometry/pipe_path.hpp"
+#include "grid/grid.hpp"
 
 namespace ibdem::io {
 
@@ -73,12 +75,55 @@ struct OutputConfig {
   double fluid_every = 0.0;       // s of simulated time between fluid VTK images (0: none)
   double average_start = std::numeric_limits<double>::infinity();  // s: start of the fluid's
                                                                    // time averages (inf: none)
+  bool contacts = false;  // contacts.csv: every contact at each output (pair, overlap, forces)
+  std::vector<std::uint64_t> traces;  // ids of grains traced in traces.csv
+  double trace_every = 0.0;           // s between trace rows; 0: every DEM step
 };
 
 /// [analysis]: the paper's averaging regions (DESIGN §2).
 struct AnalysisConfig {
   std::array<double, 2> horizontal{0.0381, 0.0635};  // x-range of the horizontal region, m
   std::array<double, 2> vertical{0.0508, 0.0762};    // z-range of the vertical region, m
+};
+
+/// [domain] kind: `pipe` the pipe of [pipe] (fluid inside it, inlet and outlet on two box
+/// faces); `box` an axis-aligned box whose six faces each are a wall, periodic, an inflow or an
+/// outflow (the fluid fills it; the grains see its wall faces as planes and wrap across its
+/// periodic ones).
+enum class DomainKind { pipe, box };
+
+/// [domain]: where the fluid and the grains live, and the walls the grains see.
+struct DomainConfig {
+  DomainKind kind = DomainKind::pipe;
+  Vec3 lower{0.0, 0.0, 0.0};  // box: lowest corner, m
+  Vec3 upper{0.1, 0.1, 0.1};  // box: highest corner, m; each side a whole number of cells
+  /// Box face kinds [axis][side]; inflow faces take the [inlet] velocity into the box.
+  grid::BoxFaces faces = grid::all_faces(grid::BoxFaceKind::kWall);
+  /// Pipe: the inlet / outlet disc closed for the grains (a plane at the end: grains stay in;
+  /// the fluid's boundary is unchanged, so with a fluid it acts as a screen).
+  bool inlet_closed = false, outlet_closed = false;
+  /// Plane walls for the grains alone (the fluid does not see them), normals toward the grains.
+  std::vector<geometry::Plane> planes;
+};
+
+/// One grain placed at the start (initial.grains, or a row of initial.grains_file).
+struct GrainSpec {
+  Vec3 position;          // m
+  Vec3 velocity;          // m/s
+  Vec3 spin;              // rad/s
+  double diameter = 0.0;  // m; 0: particles.diameter
+  dem::Motion motion = dem::Motion::free;
+  friend bool operator==(const GrainSpec&, const GrainSpec&) = default;
+};
+
+/// initial.lattice: grains on the nodes of a lattice in a box, kept where they fit inside the
+/// domain (clear of the pipe wall, the box's wall faces and the grain planes).
+struct LatticeSpec {
+  Vec3 lower, upper;     // m: the box of nodes
+  double spacing = 0.0;  // m: cubic: the node spacing; fcc: the cube edge (neighbours a/sqrt 2)
+  std::string arrangement = "cubic";  // "cubic" | "fcc"
+  Vec3 velocity;                      // m/s, every lattice grain
+  friend bool operator==(const LatticeSpec&, const LatticeSpec&) = default;
 };
 
 /// [initial]: where a fresh run starts from (not used by --restart, which continues its own run).
@@ -88,10 +133,32 @@ struct InitialConfig {
   /// insertion sequence, and the fluid velocity resampled onto this run's grid (app/simulation.hpp,
   /// start_from); relative paths are relative to the working directory.
   std::string from;
+  /// Grains placed at t = 0, in this order (ids 0, 1, ...): listed, then from the file, then the
+  /// lattice. Not with `from`.
+  std::vector<GrainSpec> grains;
+  /// A CSV file of grains (header row: x, y, z and optionally vx, vy, vz, wx, wy, wz, diameter,
+  /// motion), relative to the case file's folder.
+  std::string grains_file;
+  std::optional<LatticeSpec> lattice;
+  Vec3 fluid_velocity;  // m/s: the fluid's uniform velocity at t = 0 (then projected)
+};
+
+/// [stop]: conditions that end a run before time.end (checked at each output instant, from
+/// `after` on; the run then writes its last outputs and checkpoint and exits 0).
+struct StopConfig {
+  double after = 0.0;                 // s: no stop condition is checked before this time
+  double kinetic_energy_below = 0.0;  // J: stop when the grains' total kinetic energy is below
+                                      // this (0: off)
+  /// A series.csv or traces.csv column ("grain<ID>.<column>") whose relative range
+  /// (max - min) / |mean| over the last steady_window s falls below steady_tolerance ("": off).
+  std::string steady;
+  double steady_window = 0.0;      // s
+  double steady_tolerance = 1e-3;  // -
 };
 
 struct Case {
   std::string title = "Elbow, DEM only: U = 0.06 m/s, Gamma = 50 /s";
+  DomainConfig domain;
   geometry::PipeSpec pipe = geometry::PipeSpec::paper_elbow();
   /// [fluid]: the fluid solver's own settings (fluid/fluid_config.hpp, with their defaults);
   /// the keys set density, viscosity, step_control, cfl, poisson_rel_tol and
@@ -110,6 +177,7 @@ struct Case {
   OutputConfig output;
   AnalysisConfig analysis;
   InitialConfig initial;
+  StopConfig stop;
 };
 
 /// Parse a case from TOML text and apply `--set` overrides ("key=value", the value a TOML value,
@@ -158,6 +226,10 @@ std::uint64_t steps_per_interval(const Case& c, double interval, const std::stri
 std::uint64_t average_first_step(const Case& c);
 /// Fluid cell size h, m: grid.cell_size if set, else particles.diameter / grid.cells_per_diameter.
 double cell_size(const Case& c);
+/// Whether the domain is the pipe of [pipe] (else a box, [domain]).
+inline bool is_pipe(const Case& c) { return c.domain.kind == DomainKind::pipe; }
+/// The box's cells per axis, round((upper - lower) / h) (a validated box case).
+std::array<int, 3> box_cells(const Case& c);
 /// Whether the case solves the fluid (coupling.mode "fluid" or "resolved").
 inline bool solves_fluid(const Case& c) { return c.coupling.mode != CouplingMode::none; }
 

@@ -317,7 +317,13 @@ Case read_case_file(const std::filesystem::path& path, std::span<const std::stri
   if (!in) throw InputError("<file>", path.string(), "cannot open the case file");
   std::ostringstream ss;
   ss << in.rdbuf();
-  return read_case_impl(ss.str(), overrides, path.string() + ": ");
+  Case c = read_case_impl(ss.str(), overrides, path.string() + ": ");
+  // A grains file is named relative to the case file's folder; the resolved case (case.toml of
+  // a run, checkpoints) holds it absolute, so it reads the same from anywhere.
+  std::string& grains = c.initial.grains_file;
+  if (!grains.empty() && std::filesystem::path(grains).is_relative())
+    grains = std::filesystem::absolute(path.parent_path() / grains).lexically_normal().string();
+  return c;
 }
 
 }  // namespace ibdem::io

@@ -329,6 +329,181 @@ struct Codec<std::vector<SchedulePoint>> {
   }
 };
 
+// An inline table's keys: each must be one of `known` (names listed in the error).
+void check_keys(const toml::table& t, const std::string& key,
+                std::initializer_list<std::string_view> known) {
+  for (const auto& [sub, value] : t) {
+    bool ok = false;
+    for (std::string_view k : known) ok = ok || sub.str() == k;
+    if (ok) continue;
+    std::string list;
+    for (std::string_view k : known) list += (list.empty() ? "" : ", ") + std::string(k);
+    throw InputError(key + "." + std::string(sub.str()), node_text(value),
+                     "unknown key (known: " + list + ")");
+  }
+}
+
+const toml::table& as_table(const toml::node& n, const std::string& key, const char* what) {
+  const auto* t = n.as_table();
+  if (!t) wrong_type(key, n, what);
+  return *t;
+}
+
+Vec3 vec_or(const toml::table& t, const char* name, const std::string& key, Vec3 fallback) {
+  const toml::node* n = t.get(name);
+  return n ? Codec<Vec3>::read(*n, key + "." + name) : fallback;
+}
+
+template <>
+struct Codec<std::vector<std::uint64_t>> {
+  static constexpr const char* type = "array of integers";
+  static std::vector<std::uint64_t> read(const toml::node& n, const std::string& key) {
+    const auto* a = n.as_array();
+    if (!a) wrong_type(key, n, "an array of grain ids");
+    std::vector<std::uint64_t> out;
+    for (std::size_t i = 0; i < a->size(); ++i)
+      out.push_back(Codec<std::uint64_t>::read(*a->get(i), key + "[" + std::to_string(i) + "]"));
+    return out;
+  }
+  static std::string text(const std::vector<std::uint64_t>& v) {
+    std::string s = "[";
+    for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + std::to_string(v[i]);
+    return s + "]";
+  }
+  static bool equal(const std::vector<std::uint64_t>& a, const std::vector<std::uint64_t>& b) {
+    return a == b;
+  }
+};
+
+template <>
+struct Codec<std::vector<geometry::Plane>> {
+  static constexpr const char* type = "array of planes";
+  static std::vector<geometry::Plane> read(const toml::node& n, const std::string& key) {
+    const auto* a = n.as_array();
+    if (!a) wrong_type(key, n, "an array of { point = [x, y, z], normal = [x, y, z] } tables");
+    std::vector<geometry::Plane> out;
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const std::string k = key + "[" + std::to_string(i) + "]";
+      const toml::table& t = as_table(*a->get(i), k, "{ point = [x, y, z], normal = [x, y, z] }");
+      check_keys(t, k, {"point", "normal"});
+      if (!t.contains("point") || !t.contains("normal"))
+        throw InputError(k, node_text(*a->get(i)), "a plane needs a point and a normal");
+      out.push_back({vec_or(t, "point", k, {}), vec_or(t, "normal", k, {})});
+    }
+    return out;
+  }
+  static std::string text(const std::vector<geometry::Plane>& v) {
+    std::string s = "[";
+    for (const auto& p : v)
+      s += "\n  { point = " + Codec<Vec3>::text(p.point) +
+           ", normal = " + Codec<Vec3>::text(p.normal) + " },";
+    return s + (v.empty() ? "]" : "\n]");
+  }
+  static bool equal(const std::vector<geometry::Plane>& a, const std::vector<geometry::Plane>& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+      if (!Codec<Vec3>::equal(a[i].point, b[i].point) ||
+          !Codec<Vec3>::equal(a[i].normal, b[i].normal))
+        return false;
+    return true;
+  }
+};
+
+constexpr std::pair<const char*, dem::Motion> kMotions[] = {
+    {"free", dem::Motion::free},
+    {"fixed", dem::Motion::fixed},
+    {"prescribed", dem::Motion::prescribed}};
+
+}  // namespace
+
+dem::Motion motion_from_text(std::string_view text, const std::string& key) {
+  for (const auto& [name, m] : kMotions)
+    if (text == name) return m;
+  throw InputError(key, std::string(text), "expected \"free\", \"fixed\" or \"prescribed\"");
+}
+
+std::string motion_text(dem::Motion m) {
+  for (const auto& [name, v] : kMotions)
+    if (v == m) return name;
+  return "?";
+}
+
+namespace {
+
+template <>
+struct Codec<std::vector<GrainSpec>> {
+  static constexpr const char* type = "array of grains";
+  static std::vector<GrainSpec> read(const toml::node& n, const std::string& key) {
+    const auto* a = n.as_array();
+    if (!a) wrong_type(key, n, "an array of { position = [x, y, z], ... } tables");
+    std::vector<GrainSpec> out;
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const std::string k = key + "[" + std::to_string(i) + "]";
+      const toml::table& t = as_table(*a->get(i), k, "{ position = [x, y, z], ... }");
+      check_keys(t, k, {"position", "velocity", "spin", "diameter", "motion"});
+      if (!t.contains("position"))
+        throw InputError(k + ".position", "(missing)", "a grain needs its centre, m");
+      GrainSpec g;
+      g.position = vec_or(t, "position", k, {});
+      g.velocity = vec_or(t, "velocity", k, {});
+      g.spin = vec_or(t, "spin", k, {});
+      if (const toml::node* d = t.get("diameter")) g.diameter = read_number(*d, k + ".diameter");
+      if (const toml::node* m = t.get("motion"))
+        g.motion = motion_from_text(Codec<std::string>::read(*m, k + ".motion"), k + ".motion");
+      out.push_back(g);
+    }
+    return out;
+  }
+  static std::string text(const std::vector<GrainSpec>& v) {
+    std::string s = "[";
+    for (const auto& g : v) {
+      s += "\n  { position = " + Codec<Vec3>::text(g.position) +
+           ", velocity = " + Codec<Vec3>::text(g.velocity) +
+           ", spin = " + Codec<Vec3>::text(g.spin) + ", diameter = " + float_text(g.diameter) +
+           ", motion = " + string_text(motion_text(g.motion)) + " },";
+    }
+    return s + (v.empty() ? "]" : "\n]");
+  }
+  static bool equal(const std::vector<GrainSpec>& a, const std::vector<GrainSpec>& b) {
+    return text(a) == text(b);
+  }
+};
+
+template <>
+struct Codec<std::optional<LatticeSpec>> {
+  static constexpr const char* type = "lattice table";
+  static std::optional<LatticeSpec> read(const toml::node& n, const std::string& key) {
+    const toml::table& t = as_table(
+        n, key, "{ lower = [x, y, z], upper = [x, y, z], spacing = a, arrangement = ... }");
+    check_keys(t, key, {"lower", "upper", "spacing", "arrangement", "velocity"});
+    for (const char* need : {"lower", "upper", "spacing"})
+      if (!t.contains(need))
+        throw InputError(key + "." + need, "(missing)",
+                         "a lattice needs lower, upper (m) and spacing (m)");
+    LatticeSpec l;
+    l.lower = vec_or(t, "lower", key, {});
+    l.upper = vec_or(t, "upper", key, {});
+    l.spacing = read_number(*t.get("spacing"), key + ".spacing");
+    if (const toml::node* a = t.get("arrangement")) {
+      l.arrangement = Codec<std::string>::read(*a, key + ".arrangement");
+      if (l.arrangement != "cubic" && l.arrangement != "fcc")
+        throw InputError(key + ".arrangement", l.arrangement, "expected \"cubic\" or \"fcc\"");
+    }
+    l.velocity = vec_or(t, "velocity", key, {});
+    return l;
+  }
+  static std::string text(const std::optional<LatticeSpec>& l) {
+    if (!l) return "";
+    return "{ lower = " + Codec<Vec3>::text(l->lower) + ", upper = " + Codec<Vec3>::text(l->upper) +
+           ", spacing = " + float_text(l->spacing) +
+           ", arrangement = " + string_text(l->arrangement) +
+           ", velocity = " + Codec<Vec3>::text(l->velocity) + " }";
+  }
+  static bool equal(const std::optional<LatticeSpec>& a, const std::optional<LatticeSpec>& b) {
+    return text(a) == text(b);
+  }
+};
+
 using geometry::BendSpec;
 using geometry::SegmentSpec;
 using geometry::StraightSpec;
@@ -470,6 +645,44 @@ std::vector<SchemaEntry> build_schema() {
   s.push_back(field(
       "title", "-", "free text describing the case, copied into every output",
       [](auto& c) -> auto& { return c.title; }));
+  // [domain]
+  s.push_back(choice<DomainKind>(
+      "domain.kind",
+      "\"pipe\": the pipe of [pipe] (the fluid inside it, its inlet an inflow and its outlet an "
+      "outflow); \"box\": the box [lower, upper] with a kind per face (the fluid fills it; the "
+      "grains see its wall faces as planes, wrap across its periodic ones and leave through its "
+      "inflow and outflow faces)",
+      [](auto& c) -> auto& { return c.domain.kind; },
+      {{"pipe", DomainKind::pipe}, {"box", DomainKind::box}}));
+  s.push_back(field(
+      "domain.lower", "m", "box: the lowest corner",
+      [](auto& c) -> auto& { return c.domain.lower; }));
+  s.push_back(field(
+      "domain.upper", "m", "box: the highest corner; each side a whole number of cells h",
+      [](auto& c) -> auto& { return c.domain.upper; }));
+  {
+    const char* axes = "xyz";
+    for (int a = 0; a < 3; ++a)
+      for (int side = 0; side < 2; ++side) {
+        const std::string name = std::string("domain.") + axes[a] + (side == 0 ? "_low" : "_high");
+        s.push_back(choice<grid::BoxFaceKind>(
+            name,
+            std::string("box: the face ") + axes[a] + (side == 0 ? " = lower" : " = upper") +
+                ": a no-slip wall, periodic (with its opposite face), an inflow at the [inlet] "
+                "velocity into the box, or an outflow (zero-gradient velocity, fixed pressure)",
+            [ a, side ](auto& c) -> auto& { return c.domain.faces[a][side]; },
+            {{"wall", grid::BoxFaceKind::kWall},
+             {"periodic", grid::BoxFaceKind::kPeriodic},
+             {"inflow", grid::BoxFaceKind::kInflow},
+             {"outflow", grid::BoxFaceKind::kOutflow}}));
+      }
+  }
+  s.push_back(field(
+      "domain.planes", "m",
+      "plane walls for the grains alone (the fluid does not see them): [{ point = [x, y, z], "
+      "normal = [x, y, z] }, ...], each normal pointing to the side where the grains are",
+      [](auto& c) -> auto& { return c.domain.planes; }));
+  s.back().default_doc = "[]: none";
   // [pipe]
   s.push_back(field(
       "pipe.diameter", "m", "inner diameter D of the pipe",
@@ -488,6 +701,15 @@ std::vector<SchemaEntry> build_schema() {
   s.back().default_doc =
       "the paper's elbow: 2.5 D straight, 90 deg bend of radius D toward +z, "
       "5 D straight";
+  s.push_back(field(
+      "pipe.inlet_closed", "-",
+      "the inlet disc closed for the grains (a plane wall there; the fluid's inflow is unchanged)",
+      [](auto& c) -> auto& { return c.domain.inlet_closed; }));
+  s.push_back(field(
+      "pipe.outlet_closed", "-",
+      "the outlet disc closed for the grains (a plane wall there, a screen that lets the fluid "
+      "through)",
+      [](auto& c) -> auto& { return c.domain.outlet_closed; }));
   // [fluid]
   s.push_back(field(
       "fluid.density", "kg/m3", "density of the liquid; also the buoyancy density",
@@ -501,6 +723,16 @@ std::vector<SchemaEntry> build_schema() {
       "each with Courant number sum_c max|u_c| dt / h <= fluid.cfl",
       [](auto& c) -> auto& { return c.fluid.step_control; },
       {{"fixed", fluid::StepControl::kFixed}, {"adaptive", fluid::StepControl::kCflAdaptive}}));
+  s.push_back(field(
+      "fluid.body_acceleration", "m/s2",
+      "a volume force per unit mass on the fluid (not gravity, which the fluid does not carry: "
+      "its hydrostatic part acts on the grains as buoyancy)",
+      [](auto& c) -> auto& { return c.fluid.body_acceleration; }));
+  s.push_back(field(
+      "fluid.pressure_gradient", "Pa/m",
+      "a mean pressure gradient G that drives the flow (periodic boxes): the fluid feels -G / "
+      "rho, a resolved grain -G V through the forcing inside it",
+      [](auto& c) -> auto& { return c.fluid.mean_pressure_gradient; }));
   s.push_back(field(
       "fluid.cfl", "-", "Courant number of the adaptive step, in (0, 0.5]",
       [](auto& c) -> auto& { return c.fluid.cfl; }));
@@ -683,6 +915,21 @@ std::vector<SchemaEntry> build_schema() {
       "output.average_start", "s",
       "the fluid's time averages (fluid_mean*.vti) accumulate from this time (inf: none)",
       [](auto& c) -> auto& { return c.output.average_start; }));
+  s.push_back(field(
+      "output.contacts", "-",
+      "contacts.csv: every contact at each output instant (grains by id, or the wall; overlap, "
+      "normal and tangential force)",
+      [](auto& c) -> auto& { return c.output.contacts; }));
+  s.push_back(field(
+      "output.traces", "-",
+      "ids of grains traced in traces.csv (position, velocity, spin, force, torque and the "
+      "fluid's force on each)",
+      [](auto& c) -> auto& { return c.output.traces; }));
+  s.back().default_doc = "[]: none";
+  s.push_back(field(
+      "output.trace_every", "s",
+      "simulated time between rows of traces.csv, a whole number of DEM steps; 0: every DEM step",
+      [](auto& c) -> auto& { return c.output.trace_every; }));
   // [analysis]
   s.push_back(field(
       "analysis.horizontal", "m",
@@ -705,6 +952,53 @@ std::vector<SchemaEntry> build_schema() {
       "--restart does not read it",
       [](auto& c) -> auto& { return c.initial.from; }));
   s.back().default_doc = "\"\": an empty pipe, fluid at rest, t = 0";
+  s.push_back(field(
+      "initial.grains", "m, m/s, rad/s",
+      "grains placed at t = 0 (ids 0, 1, ... in order): [{ position = [x, y, z], velocity = "
+      "[..], spin = [..], diameter = d (0: particles.diameter), motion = \"free\" | \"fixed\" | "
+      "\"prescribed\" (moves at its given velocity and spin) }, ...]",
+      [](auto& c) -> auto& { return c.initial.grains; }));
+  s.back().default_doc = "[]: none";
+  s.push_back(field(
+      "initial.grains_file", "-",
+      "a CSV file of grains placed at t = 0 after initial.grains, relative to the case file's "
+      "folder: a header row naming x, y, z (m) and optionally vx, vy, vz (m/s), wx, wy, wz "
+      "(rad/s), diameter (m), motion (free, fixed or prescribed)",
+      [](auto& c) -> auto& { return c.initial.grains_file; }));
+  s.back().default_doc = "\"\": none";
+  s.push_back(field(
+      "initial.lattice", "m",
+      "grains on a lattice at t = 0, after the others: { lower = [x, y, z], upper = [x, y, z], "
+      "spacing = a, arrangement = \"cubic\" | \"fcc\" (a: the cube edge), velocity = [..] }; "
+      "a node is kept where its grain lies inside the domain clear of every wall",
+      [](auto& c) -> auto& { return c.initial.lattice; }));
+  s.back().default_doc = "unset: none";
+  s.push_back(field(
+      "initial.fluid_velocity", "m/s",
+      "the fluid's uniform velocity at t = 0 in its cells (the first projection makes it "
+      "divergence-free), e.g. an impulsive start",
+      [](auto& c) -> auto& { return c.initial.fluid_velocity; }));
+  // [stop]
+  s.push_back(field(
+      "stop.after", "s", "no stop condition is checked before this time",
+      [](auto& c) -> auto& { return c.stop.after; }));
+  s.push_back(field(
+      "stop.kinetic_energy_below", "J",
+      "stop when the grains' total kinetic energy (translation and rotation) falls below this, "
+      "at an output instant (0: off)",
+      [](auto& c) -> auto& { return c.stop.kinetic_energy_below; }));
+  s.push_back(field(
+      "stop.steady", "-",
+      "stop when this column is steady: a series.csv column, or \"grain<ID>.<column>\" of "
+      "traces.csv; its (max - min) / |mean| over the last stop.steady_window s of output "
+      "instants below stop.steady_tolerance (\"\": off)",
+      [](auto& c) -> auto& { return c.stop.steady; }));
+  s.push_back(field(
+      "stop.steady_window", "s", "the window of the steadiness test",
+      [](auto& c) -> auto& { return c.stop.steady_window; }));
+  s.push_back(field(
+      "stop.steady_tolerance", "-", "the relative range that counts as steady",
+      [](auto& c) -> auto& { return c.stop.steady_tolerance; }));
   return s;
 }
 
@@ -724,6 +1018,7 @@ const SchemaEntry* find_schema_entry(std::string_view key) {
 std::span<const SchemaTable> case_tables() {
   static const std::vector<SchemaTable> tables = {
       {"", "top-level keys"},
+      {"domain", "where the fluid and the grains live: the pipe of [pipe], or a box of six faces"},
       {"pipe", "the pipe: one inner diameter, a centreline of straight and bend segments"},
       {"fluid", "the carrier liquid"},
       {"inlet", "the uniform inlet velocity, constant or scheduled"},
@@ -738,7 +1033,9 @@ std::span<const SchemaTable> case_tables() {
       {"output", "what is written, and how often"},
       {"analysis", "averaging regions of the paper (DESIGN §2)"},
       {"initial",
-       "where a fresh run starts from (an earlier run's checkpoint, e.g. on a finer grid)"},
+       "what a fresh run starts from: an earlier run's checkpoint (e.g. on a finer grid), or "
+       "grains placed by the case, and the fluid's initial velocity"},
+      {"stop", "conditions that end a run before time.end"},
   };
   return tables;
 }

@@ -40,6 +40,11 @@ struct SchemaTable {
 };
 std::span<const SchemaTable> case_tables();
 
+/// A grain's motion from its name ("free", "fixed", "prescribed"; InputError naming `key`
+/// otherwise), and back.
+dem::Motion motion_from_text(std::string_view text, const std::string& key);
+std::string motion_text(dem::Motion m);
+
 /// A node as short TOML text for error messages (one line, at most ~80 characters).
 std::string node_text(const toml::node& node);
 

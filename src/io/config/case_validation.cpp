@@ -1,6 +1,7 @@
 // validate: every rule a case must satisfy before a run starts (CaNS's `sanity`, STYLE.md). Each
 // violation throws InputError(key, value, reason), the reason stating the rule and, where it
 // helps, the number that would satisfy it.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -58,14 +59,160 @@ void check_material(const std::string& table, const dem::Material& m, bool allow
     throw InputError(k + "friction", num(m.friction), "must be finite and >= 0");
 }
 
+// Inflow faces of a box, or the pipe's inlet: the velocity scale of the Courant rule, m/s.
+double velocity_scale(const Case& c) {
+  if (is_pipe(c)) return c.inlet.max_velocity();
+  for (const auto& axis : c.domain.faces)
+    for (grid::BoxFaceKind k : axis)
+      if (k == grid::BoxFaceKind::kInflow) return c.inlet.max_velocity();
+  return 0.0;
+}
+
+const char* face_key(int a, int side) {
+  static const char* keys[3][2] = {{"domain.x_low", "domain.x_high"},
+                                   {"domain.y_low", "domain.y_high"},
+                                   {"domain.z_low", "domain.z_high"}};
+  return keys[a][side];
+}
+
+// [domain] as a box: ordered finite corners, sides of whole cells, periodic faces in pairs,
+// the grain smaller than every side.
+void validate_box(const Case& c) {
+  const auto& d = c.domain;
+  if (!finite(d.lower)) throw InputError("domain.lower", vec(d.lower), "must be finite");
+  if (!finite(d.upper)) throw InputError("domain.upper", vec(d.upper), "must be finite");
+  const double h = cell_size(c);
+  positive("grid.cells_per_diameter", c.grid.cells_per_diameter);
+  if (c.grid.cell_size) positive("grid.cell_size", *c.grid.cell_size);
+  for (int a = 0; a < 3; ++a) {
+    const double len = d.upper[a] - d.lower[a];
+    if (!(len > c.particles.diameter))
+      throw InputError("domain.upper", vec(d.upper),
+                       std::string("the box side along ") + "xyz"[a] + " is " + num(len) +
+                           " m; it must be longer than a grain (particles.diameter = " +
+                           num(c.particles.diameter) + " m)");
+    const double n = len / h;
+    if (!(n <= 1e6))
+      throw InputError("domain.upper", vec(d.upper),
+                       std::string("the box side along ") + "xyz"[a] + " holds " + sig(n) +
+                           " cells of h = " + sig(h) + " m, more than 1e6");
+    if (!(std::abs(n - std::round(n)) <= 1e-6 * std::max(1.0, n)))
+      throw InputError("domain.upper", vec(d.upper),
+                       std::string("the box side along ") + "xyz"[a] + ", " + num(len) +
+                           " m, is not a whole number of cells h = " + sig(h) + " m (" + sig(n) +
+                           " cells); make it " + sig(std::max(1.0, std::round(n)) * h) + " m");
+    const bool p0 = d.faces[a][0] == grid::BoxFaceKind::kPeriodic;
+    const bool p1 = d.faces[a][1] == grid::BoxFaceKind::kPeriodic;
+    if (p0 != p1)
+      throw InputError(face_key(a, p0 ? 1 : 0), grid::to_string(d.faces[a][p0 ? 1 : 0]),
+                       std::string("a periodic face needs its opposite: ") +
+                           face_key(a, p0 ? 0 : 1) + " is periodic");
+  }
+  if (d.inlet_closed || d.outlet_closed)
+    throw InputError(d.inlet_closed ? "pipe.inlet_closed" : "pipe.outlet_closed", "true",
+                     "closes an end of the pipe: not with domain.kind = \"box\" (use the box's "
+                     "wall faces or domain.planes)");
+}
+
+// [initial] and [stop], [output] traces: values alone (where the grains lie is checked when they
+// are placed, app/initial_grains.hpp, by check and run alike).
+void validate_initial_and_stop(const Case& c) {
+  const auto& in = c.initial;
+  const bool places = !in.grains.empty() || !in.grains_file.empty() || in.lattice;
+  if (places && !in.from.empty())
+    throw InputError("initial.from", in.from,
+                     "a run starts either from a checkpoint or from grains the case places "
+                     "(initial.grains, initial.grains_file, initial.lattice), not both");
+  if (places && c.coupling.mode == CouplingMode::fluid)
+    throw InputError("coupling.mode", "\"fluid\"",
+                     "the fluid alone has no grains: initial.grains, initial.grains_file and "
+                     "initial.lattice need coupling.mode \"none\" or \"resolved\"");
+  for (std::size_t i = 0; i < in.grains.size(); ++i) {
+    const GrainSpec& g = in.grains[i];
+    const std::string k = "initial.grains[" + std::to_string(i) + "]";
+    if (!finite(g.position) || !finite(g.velocity) || !finite(g.spin))
+      throw InputError(k, vec(g.position), "position, velocity and spin must be finite");
+    if (!(g.diameter >= 0.0 && std::isfinite(g.diameter)))
+      throw InputError(k + ".diameter", num(g.diameter),
+                       "must be finite and >= 0 (0: particles.diameter)");
+    if (g.motion == dem::Motion::fixed && (norm(g.velocity) > 0.0 || norm(g.spin) > 0.0))
+      throw InputError(k + ".motion", "\"fixed\"",
+                       "a fixed grain does not move: give no velocity or spin (or use "
+                       "\"prescribed\")");
+  }
+  if (const auto& l = in.lattice) {
+    if (!finite(l->lower) || !finite(l->upper) || !finite(l->velocity))
+      throw InputError("initial.lattice", vec(l->lower), "lower, upper, velocity must be finite");
+    positive("initial.lattice.spacing", l->spacing);
+    double nodes = 1.0;
+    for (int a = 0; a < 3; ++a) {
+      if (!(l->upper[a] >= l->lower[a]))
+        throw InputError("initial.lattice.upper", vec(l->upper), "must be >= lower on every axis");
+      nodes *= std::floor((l->upper[a] - l->lower[a]) / l->spacing) + 1.0;
+    }
+    if (l->arrangement == "fcc") nodes *= 4.0;
+    if (!(nodes <= 1e7))
+      throw InputError("initial.lattice.spacing", num(l->spacing),
+                       "the lattice would have " + sig(nodes) + " nodes, more than 1e7");
+    const double d = c.particles.diameter;
+    const double nearest = l->arrangement == "fcc" ? l->spacing / std::sqrt(2.0) : l->spacing;
+    if (!(nearest >= d))
+      throw InputError("initial.lattice.spacing", num(l->spacing),
+                       "neighbouring lattice grains would overlap: their distance " + sig(nearest) +
+                           " m is below particles.diameter = " + num(d) + " m");
+  }
+  if (!finite(c.initial.fluid_velocity))
+    throw InputError("initial.fluid_velocity", vec(c.initial.fluid_velocity), "must be finite");
+  if (!finite(c.fluid.body_acceleration))
+    throw InputError("fluid.body_acceleration", vec(c.fluid.body_acceleration), "must be finite");
+  if (!finite(c.fluid.mean_pressure_gradient))
+    throw InputError("fluid.pressure_gradient", vec(c.fluid.mean_pressure_gradient),
+                     "must be finite");
+  for (std::size_t i = 0; i < c.domain.planes.size(); ++i) {
+    const auto& p = c.domain.planes[i];
+    if (!finite(p.point) || !finite(p.normal) || !(norm(p.normal) > 0.0))
+      throw InputError("domain.planes[" + std::to_string(i) + "]", vec(p.normal),
+                       "a plane needs a finite point and a finite, non-zero normal");
+  }
+  const auto& st = c.stop;
+  non_negative("stop.after", st.after);
+  non_negative("stop.kinetic_energy_below", st.kinetic_energy_below);
+  if (!st.steady.empty()) {
+    positive("stop.steady_window", st.steady_window,
+             "must be finite and > 0 with stop.steady set (the window of the test, s)");
+    positive("stop.steady_tolerance", st.steady_tolerance);
+  }
+  if (!(c.output.trace_every >= 0.0 && std::isfinite(c.output.trace_every)))
+    throw InputError("output.trace_every", num(c.output.trace_every),
+                     "must be finite and >= 0 (0: every DEM step)");
+  if (c.output.trace_every > 0.0) {
+    const double k = c.output.trace_every / c.time.dem_step();
+    if (!(std::abs(k - std::round(k)) <= 1e-9 * std::max(1.0, k) && std::round(k) >= 1.0))
+      throw InputError("output.trace_every", num(c.output.trace_every),
+                       "must be a whole number of DEM steps (time.fluid_step / "
+                       "time.dem_substeps = " +
+                           sig(c.time.dem_step()) + " s)");
+  }
+}
+
 }  // namespace
 
+std::array<int, 3> box_cells(const Case& c) {
+  std::array<int, 3> n{};
+  const double h = cell_size(c);
+  for (int a = 0; a < 3; ++a)
+    n[a] = static_cast<int>(std::lround((c.domain.upper[a] - c.domain.lower[a]) / h));
+  return n;
+}
+
 void validate(const Case& c) {
-  // [pipe] and [particles] sizes: the grain must fit in the pipe.
+  // [pipe] and [particles] sizes: the grain must fit in the pipe (or the box, [domain]).
   positive("pipe.diameter", c.pipe.diameter);
   const geometry::PipePath pipe(c.pipe);  // checks origin, direction and every path segment
   positive("particles.diameter", c.particles.diameter);
-  if (!(c.particles.diameter < c.pipe.diameter))
+  const bool in_pipe = is_pipe(c);
+  if (!in_pipe) validate_box(c);
+  if (in_pipe && !(c.particles.diameter < c.pipe.diameter))
     throw InputError(
         "particles.diameter", num(c.particles.diameter),
         "a grain must be smaller than the pipe: pipe.diameter = " + num(c.pipe.diameter) +
@@ -163,7 +310,7 @@ void validate(const Case& c) {
   {
     const double h = cell_size(c);
     const double d_over_h = c.pipe.diameter / h;
-    if (!(d_over_h >= 8.0)) {
+    if (in_pipe && !(d_over_h >= 8.0)) {
       if (c.grid.cell_size)
         throw InputError("grid.cell_size", num(*c.grid.cell_size),
                          "the fluid grid cannot resolve the pipe: D/h = " + sig(d_over_h) +
@@ -173,13 +320,16 @@ void validate(const Case& c) {
                        "grid.cells_per_diameter = " +
                            sig(h) + " m gives D/h = " + sig(d_over_h) + ", which must be >= 8");
     }
-    const double u_peak = 2.0 * c.inlet.max_velocity();
+    // The velocity scale: the inlet's (a box with an inflow face, or the pipe), or the initial
+    // fluid velocity; a closed or periodic box without either has none to check.
+    const double u_scale = std::max(velocity_scale(c), norm(c.initial.fluid_velocity));
+    const double u_peak = 2.0 * u_scale;
     const double cfl = u_peak * c.time.fluid_step / h;
-    if (c.fluid.step_control == fluid::StepControl::kFixed && !(cfl <= fluid::kMaxCourant))
+    if (c.fluid.step_control == fluid::StepControl::kFixed && u_peak > 0.0 &&
+        !(cfl <= fluid::kMaxCourant))
       throw InputError("time.fluid_step", num(c.time.fluid_step),
                        "fluid Courant number 2 U_max dt / h = " + sig(cfl) +
-                           " is above 0.5 (U_max = " + num(c.inlet.max_velocity()) +
-                           " m/s, h = " + sig(h) +
+                           " is above 0.5 (U_max = " + num(u_scale) + " m/s, h = " + sig(h) +
                            " m); use fluid_step <= " + sig(fluid::kMaxCourant * h / u_peak) + " s");
     const double nu = c.fluid.viscosity / c.fluid.density;
     const double visc = nu * c.time.fluid_step / (h * h);
@@ -193,6 +343,10 @@ void validate(const Case& c) {
 
   // [insertion]: the slab must lie in the pipe and hold a grain.
   const auto& ins = c.insertion;
+  if (!in_pipe && ins.rate != 0.0)
+    throw InputError("insertion.rate", num(ins.rate),
+                     "insertion fills a slab of the pipe: with domain.kind = \"box\" it must be 0 "
+                     "(place grains with initial.grains, initial.grains_file or initial.lattice)");
   const double length = pipe.length();
   if (!(ins.rate >= 0.0 && std::isfinite(ins.rate)))
     throw InputError("insertion.rate", num(ins.rate), "must be finite and >= 0 grains per second");
@@ -232,7 +386,8 @@ void validate(const Case& c) {
   if (!(c.output.average_start >= 0.0))
     throw InputError("output.average_start", num(c.output.average_start),
                      "must be >= 0 (inf: none)");
-  if (solves_fluid(c)) {
+  validate_initial_and_stop(c);
+  if (solves_fluid(c) && in_pipe) {
     // The grid's size: counts within the index arithmetic (2^48 cells: 70 PB at the solver's
     // 250 B per cell, far beyond any machine; app/preflight.cpp refuses what this one cannot
     // hold).

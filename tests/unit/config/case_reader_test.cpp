@@ -177,6 +177,16 @@ TEST(CaseRoundTrip, EveryKeySurvivesTheRoundTrip) {
       value = "[[0, 0.01], [1, 0.02]]";
     else if (e.type == "array of inline tables")
       value = "[{ straight = 0.5 }]";
+    else if (e.type == "array of planes")
+      value = "[{ point = [0, 0, 0.01], normal = [0, 0, 1] }]";
+    else if (e.type == "array of grains")
+      value = "[{ position = [0.01, 0, 0], velocity = [0, 0, -0.1], motion = \"prescribed\" }]";
+    else if (e.type == "lattice table")
+      value =
+          "{ lower = [0, 0, 0], upper = [0.01, 0.01, 0.01], spacing = 0.007, "
+          "arrangement = \"fcc\" }";
+    else if (e.type == "array of integers")
+      value = "[0, 3]";
     else if (e.doc.find(" | ") != std::string::npos) {
       // A choice: its last listed name, which is not the default (the first).
       const auto q1 = e.doc.rfind('"');
