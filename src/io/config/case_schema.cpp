@@ -737,6 +737,11 @@ std::vector<SchemaEntry> build_schema() {
       "fluid.cfl", "-", "Courant number of the adaptive step, in (0, 0.5]",
       [](auto& c) -> auto& { return c.fluid.cfl; }));
   s.push_back(field(
+      "fluid.diffusion_number", "-",
+      "bound of the adaptive step on the viscous number nu dt / h^2, in (0, 1/12) (AB2 "
+      "diffusion)",
+      [](auto& c) -> auto& { return c.fluid.diffusion_number; }));
+  s.push_back(field(
       "fluid.poisson_tolerance", "-",
       "pressure solve (MG-PCG) stops at this relative residual ||b - A x|| / ||b||, in (0, 1)",
       [](auto& c) -> auto& { return c.fluid.poisson_rel_tol; }));

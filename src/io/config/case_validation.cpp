@@ -226,7 +226,9 @@ void validate(const Case& c) {
   positive("fluid.density", c.fluid.density);
   positive("fluid.viscosity", c.fluid.viscosity);
   if (c.inlet.schedule.empty()) {
-    positive("inlet.velocity", c.inlet.velocity);
+    // 0: the inflow faces are still walls (e.g. a tube closed at its bottom, a box whose fluid
+    // only its grains move).
+    non_negative("inlet.velocity", c.inlet.velocity);
   } else {
     const auto& s = c.inlet.schedule;
     for (std::size_t i = 0; i < s.size(); ++i) {
@@ -253,6 +255,9 @@ void validate(const Case& c) {
   if (!(c.fluid.cfl > 0.0 && c.fluid.cfl <= fluid::kMaxCourant))
     throw InputError("fluid.cfl", num(c.fluid.cfl),
                      "must be in (0, 0.5]: 0.5 bounds the AB2 skew-symmetric advection");
+  if (!(c.fluid.diffusion_number > 0.0 && c.fluid.diffusion_number < fluid::kMaxDiffusionNumber))
+    throw InputError("fluid.diffusion_number", num(c.fluid.diffusion_number),
+                     "must be in (0, 1/12): AB2 diffusion is unstable at nu dt / h^2 >= 1/12");
   if (!(c.fluid.poisson_rel_tol > 0.0 && c.fluid.poisson_rel_tol < 1.0))
     throw InputError("fluid.poisson_tolerance", num(c.fluid.poisson_rel_tol),
                      "must be in (0, 1): a relative residual");
