@@ -1,6 +1,8 @@
 #!/usr/bin/python3
-"""post.py: the settling-tube validation (docs/validation/settling_tube.md) from the runs of
-settling_tube (validation/settling_tube/run_all.sh).
+"""post.py: the settling-tube validation (docs/validation/settling_tube.md) from the runs of the
+case files cases/validation/settling_tube/*.toml (`ibdem run`, validation/settling_tube/run_all.sh;
+to_series.py writes each run's series.csv, options.txt and timing.txt in the former driver's
+format).
 
 Reads <runs>/{single,pack,fluidise}/{series.csv,options.txt,timing.txt}, copies them into
 validation/settling_tube/results/<case>/ (so that the report can be rebuilt without rerunning,
@@ -438,7 +440,7 @@ def main():
     src = a.results if a.from_results else a.runs
     names = ("single", "pack", "fluidise", "fluidise_low", "fluidise_low_paper") + VARIANTS
     cases = {name: load_case(os.path.join(src, name)) for name in names}
-    if not a.from_results:  # keep a copy of the runs beside the driver
+    if not a.from_results:  # keep a copy of the runs' series beside the case files
         for name, c in cases.items():
             if c is None:
                 continue
@@ -517,6 +519,23 @@ def main():
               "(`fluidise_low`, 131k cells) to save time, sized for RZ's bed heights; the bed "
               "expanded more than that and reached the top plane at U = 0.07 m/s, where the run "
               "stopped (a throw in the solid fractions, reported to the lead).\n")
+    md.append("**The runs as case files.** Each run is a case file, "
+              "`cases/validation/settling_tube/<run>.toml`, run by `ibdem run` "
+              "(`run_all.sh`; `to_series.py` writes the series read here). The stored results "
+              "were written by the former driver `settling_tube.cpp` (removed, issue 11), whose "
+              "set-up the case files state: the same grid (32 × 32 × L/h cells, the pipe's "
+              "padded box), the grains at the driver's positions to the last bit "
+              "(`make_grains.py`), the same materials, steps and force model. 100 fluid steps "
+              "of `single`, `pack` and `fluidise` reproduce the driver's series to every printed "
+              "digit (8 significant), except the lateral position and velocity of the single "
+              "grain on the axis (round-off: 1e-21 m, 1e-19 m/s). One difference: the driver "
+              "closed both ends of the box with no-slip walls for `single` and `pack`, while a "
+              "pipe has an inflow and an outflow face; the case files have the pipe flow "
+              "downward with inlet velocity 0 (the top face, next to the release, a no-slip "
+              "wall as the driver's) and the outflow face (zero-gradient velocity, fixed "
+              "pressure) at the bottom, 4 mm below the floor plane. At h = 0.75 mm the pipe's "
+              "box is 48 cells across instead of the driver's 40 (the cells outside the tube "
+              "are not solved).\n")
 
     # --- single grain
     md.append("## 1. Terminal velocity of one grain in the tube\n")
