@@ -338,7 +338,8 @@ void validate(const Case& c) {
                            " m); use fluid_step <= " + sig(fluid::kMaxCourant * h / u_peak) + " s");
     const double nu = c.fluid.viscosity / c.fluid.density;
     const double visc = nu * c.time.fluid_step / (h * h);
-    if (!(visc <= fluid::kMaxDiffusionNumber))
+    // (Adaptive steps keep nu dt / h^2 <= fluid.diffusion_number in each sub-step themselves.)
+    if (c.fluid.step_control == fluid::StepControl::kFixed && !(visc <= fluid::kMaxDiffusionNumber))
       throw InputError(
           "time.fluid_step", num(c.time.fluid_step),
           "viscous number nu dt / h^2 = " + sig(visc) +
