@@ -1,43 +1,47 @@
 #!/usr/bin/env bash
 # run_all.sh: the fixed-sphere drag results of docs/validation/drag_sphere.md in one command —
-# builds drag_sphere (Release), runs every case of runs.txt one after the other on one thread
-# (a case whose summary.txt exists is skipped, so an interrupted run_all.sh resumes), then writes
-# docs/validation/drag_sphere.{md,csv,png} with summarize.py.
+# runs every case of runs.txt with `ibdem run cases/validation/drag_sphere/sphere.toml --set ...`
+# one after the other on one thread (a run whose summary.txt exists is skipped, so an
+# interrupted run_all.sh resumes), post.py writes each run's summary.txt (C_D from traces.csv),
+# then summarize.py writes docs/validation/drag_sphere.{md,csv,png}.
 #
-#   validation/drag_sphere/run_all.sh                    # build, run, summarize (about 1.5 h)
-#   ONLY='^main main_c2' validation/drag_sphere/run_all.sh  # only the runs.txt lines matching
-#   SKIP_BUILD=1 SKIP_RUNS=1 validation/drag_sphere/run_all.sh  # only summarize
-# Environment: BUILD (build folder, default build-drag), RUNS (run folders, default
-# $BUILD/drag_runs), DRAG_SPHERE (the binary, default $BUILD/validation/drag_sphere/drag_sphere),
-# ONLY (extended regex on the runs.txt lines, default all).
+#   validation/drag_sphere/run_all.sh                         # run, summarize (about 1.5 h)
+#   ONLY='^main main_c2' validation/drag_sphere/run_all.sh    # only the runs.txt lines matching
+#   SKIP_RUNS=1 validation/drag_sphere/run_all.sh             # only summarize the run folders
+# Environment: IBDEM (the program, default build/src/app/ibdem), RUNS (run folders, default
+# build/drag_runs), ONLY (extended regex on the runs.txt lines, default all), DOCS (default
+# docs/validation). The runs of runs.txt marked #noise need a key the case language lacks (an
+# initial velocity noise) and are skipped.
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/../.." && pwd)"
-BUILD="${BUILD:-$ROOT/build-drag}"
-RUNS="${RUNS:-$BUILD/drag_runs}"
-DRAG_SPHERE="${DRAG_SPHERE:-$BUILD/validation/drag_sphere/drag_sphere}"
+IBDEM="${IBDEM:-$ROOT/build/src/app/ibdem}"
+RUNS="${RUNS:-$ROOT/build/drag_runs}"
 ONLY="${ONLY:-.}"
+DOCS="${DOCS:-$ROOT/docs/validation}"
+CASE="$ROOT/cases/validation/drag_sphere/sphere.toml"
 PY=/usr/bin/python3
-
-if [[ "${SKIP_BUILD:-0}" != 1 ]]; then
-  cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DIBDEM_BENCH=OFF > /dev/null
-  cmake --build "$BUILD" -j2 --target drag_sphere
-fi
 
 if [[ "${SKIP_RUNS:-0}" != 1 ]]; then
   mkdir -p "$RUNS"
-  grep -v '^#' "$ROOT/validation/drag_sphere/runs.txt" | grep -E -- "$ONLY" |
-    while read -r group name args; do
+  grep -E -- "$ONLY" "$ROOT/validation/drag_sphere/runs.txt" | grep -v '^# ' |
+    while read -r group name avg sets; do
+      if [[ $group == "#noise" ]]; then
+        echo "== skip $name: needs an initial velocity noise (no case key; runs.txt)"
+        continue
+      fi
       OUT="$RUNS/$name"
       if [[ -f "$OUT/summary.txt" ]]; then continue; fi
-      echo "== $(date -u +%H:%M:%S) $group $name: $args"
-      # shellcheck disable=SC2086
-      if OMP_NUM_THREADS=1 "$DRAG_SPHERE" $args --out "$OUT" > "$RUNS/$name.log" 2>&1; then
-        echo "group $group" >> "$OUT/summary.txt"
-        tail -1 "$RUNS/$name.log"
+      args=()
+      for kv in $sets; do args+=(--set "$kv"); done
+      echo "== $(date -u +%H:%M:%S) $group $name: $sets"
+      rm -rf "$OUT"
+      if OMP_NUM_THREADS=1 "$IBDEM" run "$CASE" --out "$OUT" "${args[@]}" \
+          > "$RUNS/$name.log" 2>&1; then
+        $PY "$ROOT/validation/drag_sphere/post.py" "$OUT" --avg "$avg" --group "$group"
       else
-        echo "   FAILED (see $RUNS/$name.log)"; tail -2 "$RUNS/$name.log"
+        echo "   FAILED (see $RUNS/$name.log)"; tail -n 2 "$RUNS/$name.log"
       fi
     done
 fi
 
-$PY "$ROOT/validation/drag_sphere/summarize.py" --runs "$RUNS" --docs "$ROOT/docs/validation"
+$PY "$ROOT/validation/drag_sphere/summarize.py" --runs "$RUNS" --docs "$DOCS"
