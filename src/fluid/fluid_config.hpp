@@ -31,13 +31,25 @@ enum class StepControl {
   kCflAdaptive,  // dt = min(dt, cfl h / sum_c max|u_c|, diffusion_number h^2 / nu)
 };
 
+/// How the pipe wall enters the discretisation (docs/theory/fluid.md, "The cut-cell wall").
+enum class WallForm {
+  /// cells fluid by the sign of the level set at their centre, faces between fluid and solid
+  /// cells closed: continuity, advection and the pressure gradient see a staircase wall (only the
+  /// viscous term sees the true wall, by the Shortley-Weller stencil). The default.
+  staircase,
+  /// embedded boundary: cell volume fractions and face apertures from the level set (second
+  /// order); continuity, the pressure Poisson operator and the advective fluxes weighted by the
+  /// apertures; viscous term Shortley-Weller; cells below cut_cell_min_fraction are solid.
+  cut_cell,
+};
+
 struct FluidConfig {
-  double density = 1000.0;    // rho, kg/m3
-  double viscosity = 1.0e-3;  // dynamic viscosity mu, Pa s
+  double density = 1000.0;        // rho, kg/m3
+  double viscosity = 1.0e-3;      // dynamic viscosity mu, Pa s
   Vec3 body_acceleration{};       // volume force per unit mass, m/s2
   Vec3 mean_pressure_gradient{};  // G, Pa/m: a mean pressure gradient that drives the flow
                                   // (periodic boxes); it enters as the body acceleration -G/rho
-  double dt = 1.0e-3;         // time step (fixed), or its upper bound (adaptive), s
+  double dt = 1.0e-3;             // time step (fixed), or its upper bound (adaptive), s
   StepControl step_control = StepControl::kFixed;
   double cfl = 0.3;                // Courant number target for kCflAdaptive
   double diffusion_number = 0.08;  // nu dt / h^2 bound for kCflAdaptive (AB2 diffusion: < 1/12)
@@ -48,6 +60,15 @@ struct FluidConfig {
   double inlet_area = 0.0;
 
   double wall_theta_min = 0.05;  // smallest wall distance / h in the ghost-cell stencil
+  WallForm wall_form = WallForm::staircase;
+  /// cut_cell only, the small-cell rule: a cell whose fluid volume fraction is below this is
+  /// solid (its faces closed), in [0, 0.5)
+  double cut_cell_min_fraction = 0.01;
+  /// cut_cell only: the advective term of a face is its control volume's flux sum over
+  /// max(kappa_f, this) h^3 (kappa_f the control volume's fluid fraction), in (0, 1]. Below it the
+  /// update is not conservative, but the slivers along the wall (kappa_f ~ 0.01) no longer get
+  /// spurious speeds (0.43 m/s at U = 0.1 m/s in the elbow at h = 2 mm with 0.01; docs).
+  double cut_cell_advection_floor = 0.5;
 
   double poisson_rel_tol = 1e-8;  // ||b - A phi|| / ||b||
   double poisson_abs_div = 0.0;   // also stop when the rms divergence left is below this, 1/s

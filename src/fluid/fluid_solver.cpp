@@ -41,6 +41,17 @@ void check_config(const FluidConfig& c) {
   if (!(c.wall_theta_min > 0 && c.wall_theta_min <= 1))
     bad("wall_theta_min", c.wall_theta_min, "must be in (0, 1]");
   if (!(c.poisson_rel_tol > 0)) bad("poisson_rel_tol", c.poisson_rel_tol, "must be > 0");
+  if (!(c.cut_cell_min_fraction >= 0 && c.cut_cell_min_fraction < 0.5))
+    bad("cut_cell_min_fraction", c.cut_cell_min_fraction, "must be in [0, 0.5)");
+  if (!(c.cut_cell_advection_floor > 0 && c.cut_cell_advection_floor <= 1))
+    bad("cut_cell_advection_floor", c.cut_cell_advection_floor, "must be in (0, 1]");
+}
+
+grid::CutCellOptions cut_options(const FluidConfig& c) {
+  grid::CutCellOptions o;
+  o.enabled = c.wall_form == WallForm::cut_cell;
+  o.min_fraction = c.cut_cell_min_fraction;
+  return o;
 }
 
 template <class F>
@@ -58,7 +69,7 @@ FluidSolver::FluidSolver(const grid::Grid& grid, const grid::LevelSet& phi,
                          const FluidConfig& config)
     : grid_(grid),
       config_(config),
-      mask_(grid, phi, config.wall_theta_min),
+      mask_(grid, phi, config.wall_theta_min, cut_options(config)),
       ghost_lines_(ghost_lines(mask_)) {
   check_config(config_);
   mg_ = std::make_unique<Multigrid>(mask_, config_.multigrid);
@@ -83,6 +94,10 @@ FluidSolver::FluidSolver(const grid::Grid& grid, const grid::LevelSet& phi,
         double wm, wp;
         kernels::shortley_weller(ws.theta[a][0], ws.theta[a][1], ih2, wm, wp);
         wf.dw[a] = {wm - ih2, wp - ih2};
+        // cut cells: a closed side's neighbour holds a value of its own; the wall value 0 takes
+        // its place (its weight drops out)
+        if (ws.closed[a][0]) wf.dw[a][0] = -ih2;
+        if (ws.closed[a][1]) wf.dw[a][1] = -ih2;
         diag += wm + wp;
       }
       const double cw = diag - 6.0 * ih2;
@@ -93,8 +108,14 @@ FluidSolver::FluidSolver(const grid::Grid& grid, const grid::LevelSet& phi,
   }
   if (config_.inlet_area > 0) {
     std::size_t n_in = 0;
-    for (int c = 0; c < 3; ++c) n_in += mask_.inflow_faces(c).size();
-    if (n_in > 0) inflow_scale_ = config_.inlet_area / (static_cast<double>(n_in) * h * h);
+    double open_area = 0.0;  // cut cells: the inflow faces' apertures
+    for (int c = 0; c < 3; ++c) {
+      n_in += mask_.inflow_faces(c).size();
+      if (mask_.cut_cell())
+        for (std::ptrdiff_t idx : mask_.inflow_faces(c)) open_area += mask_.aperture_data(c)[idx];
+    }
+    if (!mask_.cut_cell()) open_area = static_cast<double>(n_in);
+    if (n_in > 0 && open_area > 0) inflow_scale_ = config_.inlet_area / (open_area * h * h);
   }
   apply_inflow(0.0);
   fill_ghosts();
@@ -147,10 +168,26 @@ void FluidSolver::explicit_terms(std::array<Field, 3>& out) {
     // g_b: the body acceleration and a mean pressure gradient G, -G / rho (a periodic drive).
     const double g =
         config_.body_acceleration[c] - config_.mean_pressure_gradient[c] / config_.density;
-    for_runs(mask_.active_faces(c), [&](std::ptrdiff_t f) {
-      n[f] = -kernels::skew_advection(c, u, f, s, inv_2h) +
-             nu_ * kernels::laplacian(uc, f, s, ih2) + g;
-    });
+    if (mask_.cut_cell()) {
+      // advective fluxes through the apertures, over the fluid volume of the face's control
+      // volume (the two half cells), but at least cut_cell_advection_floor h^3 (small control
+      // volumes: see FluidConfig)
+      const double* ap[3] = {mask_.aperture_data(0), mask_.aperture_data(1),
+                             mask_.aperture_data(2)};
+      const double* vol = mask_.volume_data();
+      const std::ptrdiff_t sc = s[c];
+      const double kf_min = config_.cut_cell_advection_floor;
+      for_runs(mask_.active_faces(c), [&](std::ptrdiff_t f) {
+        const double kf = std::max(0.5 * (vol[f] + vol[f - sc]), kf_min);
+        n[f] = -kernels::skew_advection_cut(c, u, ap, f, s, inv_2h) / kf +
+               nu_ * kernels::laplacian(uc, f, s, ih2) + g;
+      });
+    } else {
+      for_runs(mask_.active_faces(c), [&](std::ptrdiff_t f) {
+        n[f] = -kernels::skew_advection(c, u, f, s, inv_2h) +
+               nu_ * kernels::laplacian(uc, f, s, ih2) + g;
+      });
+    }
     // Faces next to the wall: Shortley-Weller off-diagonal weights in place of 1/h^2 (the wall
     // neighbour holds 0, the extra diagonal is implicit, in the predictor).
     const auto nw = static_cast<std::ptrdiff_t>(wall_[c].size());
@@ -192,8 +229,15 @@ void FluidSolver::project(double dt) {
   const double inv_h = 1.0 / grid_.h(), rho = config_.density;
   const double* u[3] = {u_[0].data(), u_[1].data(), u_[2].data()};
   double* b = rhs_.data();
-  for_runs(mask_.fluid_cells(),
-           [&](std::ptrdiff_t c) { b[c] = rho / dt * kernels::divergence(u, c, s, inv_h); });
+  if (mask_.cut_cell()) {
+    const double* ap[3] = {mask_.aperture_data(0), mask_.aperture_data(1), mask_.aperture_data(2)};
+    for_runs(mask_.fluid_cells(), [&](std::ptrdiff_t c) {
+      b[c] = rho / dt * kernels::divergence_cut(u, ap, c, s, inv_h);
+    });
+  } else {
+    for_runs(mask_.fluid_cells(),
+             [&](std::ptrdiff_t c) { b[c] = rho / dt * kernels::divergence(u, c, s, inv_h); });
+  }
   const double abs_tol = config_.poisson_abs_div > 0
                              ? rho / dt * config_.poisson_abs_div *
                                    std::sqrt(static_cast<double>(mask_.fluid_cell_count()))
@@ -322,6 +366,14 @@ double FluidSolver::max_divergence() const {
   double m = 0.0;
   const auto& runs = mask_.fluid_cells();
   const auto n = static_cast<std::ptrdiff_t>(runs.size());
+  if (mask_.cut_cell()) {
+    const double* ap[3] = {mask_.aperture_data(0), mask_.aperture_data(1), mask_.aperture_data(2)};
+#pragma omp parallel for reduction(max : m) schedule(static)
+    for (std::ptrdiff_t r = 0; r < n; ++r)
+      for (std::ptrdiff_t c = runs[r].begin; c < runs[r].begin + runs[r].count; ++c)
+        m = std::max(m, std::abs(kernels::divergence_cut(u, ap, c, s, inv_h)));
+    return m;
+  }
 #pragma omp parallel for reduction(max : m) schedule(static)
   for (std::ptrdiff_t r = 0; r < n; ++r)
     for (std::ptrdiff_t c = runs[r].begin; c < runs[r].begin + runs[r].count; ++c)
@@ -355,7 +407,8 @@ double FluidSolver::flow_rate(int c, int slot) const {
       idx3[a] = ia;
       idx3[b] = ib;
       const std::ptrdiff_t f = L.index(idx3[0], idx3[1], idx3[2]);
-      if (mask_.face(c, f) != FaceState::kInactive) q += u_[c][f];
+      if (mask_.face(c, f) != FaceState::kInactive)
+        q += mask_.cut_cell() ? mask_.aperture_data(c)[f] * u_[c][f] : u_[c][f];
     }
   return q * grid_.h() * grid_.h();
 }

@@ -13,6 +13,12 @@
 // (Shortley-Weller) viscous stencil on the MAC faces next to it (Gibou et al. 2002), the wall
 // located by linear interpolation of the level set; impermeability by closing the faces between
 // fluid and solid cells (flux 0). Box faces: see fluid/boundary/box_ghosts.hpp.
+// Wall form cut_cell (FluidConfig::wall_form, default staircase): volume fractions kappa and face
+// apertures alpha from the level set (grid/cut_cell.hpp); the face unknown is the mean velocity
+// over the face's open part; divergence sum_d (alpha u)^+ - (alpha u)^- over h, Poisson
+// coefficients alpha / h^2 (symmetric), gradient update on every open face, advective fluxes
+// through the apertures over the control volume's fluid fraction; cells with kappa below
+// cut_cell_min_fraction are solid (docs/theory/fluid.md, "The cut-cell wall").
 //
 // Time (pressure-increment projection, van Kan 1986; Brown, Cortez & Minion 2001), step n -> n+1:
 //   1. dt: fixed, or CFL-adaptive;

@@ -36,6 +36,38 @@ inline double skew_advection(int c, const double* const u[3], std::ptrdiff_t f, 
   return a * inv_2h;
 }
 
+/// Cut-cell form of skew_advection: the transport velocities V_d are the mean volume fluxes per
+/// unit face area, V_d = the mean of alpha_d u_d over the two d-faces (d != c) or of alpha_c u_c
+/// over the two c-faces (d = c), alpha the apertures (ap[d]); u holds each face's mean velocity
+/// over its open part. The result is the sum of the fluxes over the face's control volume (two
+/// half cells) divided by h^3; the caller divides by the control volume's fluid fraction. With
+/// alpha = 1 it is skew_advection. The transport field is discretely divergence-free wherever the
+/// cells are (sum over a control volume of its fluxes = the mean of its two cells' divergences),
+/// and the operator stays skew-symmetric: kinetic energy weighted by the control volumes is
+/// conserved (Droege & Verstappen, J. Comput. Phys. 207 (2005) 168, for the staggered cut cell).
+inline double skew_advection_cut(int c, const double* const u[3], const double* const ap[3],
+                                 std::ptrdiff_t f, const Strides& s, double inv_2h) {
+  const double* uc = u[c];
+  const double* ac = ap[c];
+  double a = 0.0;
+  for (int d = 0; d < 3; ++d) {
+    const std::ptrdiff_t sd = s[d];
+    double vp, vm;
+    if (d == c) {
+      vp = 0.5 * (ac[f] * uc[f] + ac[f + sd] * uc[f + sd]);
+      vm = 0.5 * (ac[f - sd] * uc[f - sd] + ac[f] * uc[f]);
+    } else {
+      const double* ud = u[d];
+      const double* ad = ap[d];
+      const std::ptrdiff_t sc = s[c];
+      vp = 0.5 * (ad[f + sd] * ud[f + sd] + ad[f + sd - sc] * ud[f + sd - sc]);
+      vm = 0.5 * (ad[f] * ud[f] + ad[f - sc] * ud[f - sc]);
+    }
+    a += vp * uc[f + sd] - vm * uc[f - sd];
+  }
+  return a * inv_2h;
+}
+
 /// Seven-point Laplacian of a face (or cell) field: sum_d (q(f+e_d) - 2 q(f) + q(f-e_d)) / h^2.
 inline double laplacian(const double* q, std::ptrdiff_t f, const Strides& s, double inv_h2) {
   return (q[f + s[0]] + q[f - s[0]] + q[f + s[1]] + q[f - s[1]] + q[f + s[2]] + q[f - s[2]] -
@@ -47,6 +79,17 @@ inline double laplacian(const double* q, std::ptrdiff_t f, const Strides& s, dou
 inline double divergence(const double* const u[3], std::ptrdiff_t c, const Strides& s,
                          double inv_h) {
   return (u[0][c + s[0]] - u[0][c] + u[1][c + s[1]] - u[1][c] + u[2][c + s[2]] - u[2][c]) * inv_h;
+}
+
+/// Cut-cell divergence of cell `c`: the net volume flux out of it over h^3,
+/// sum_d (alpha_d u_d(c + e_d) - alpha_d u_d(c)) / h (alpha the apertures; the wall carries no
+/// flux). It is kappa times the mean divergence over the cell's fluid part (kappa its volume
+/// fraction); the projection sets it to 0, i.e. the discrete continuity of the cut cell.
+inline double divergence_cut(const double* const u[3], const double* const ap[3], std::ptrdiff_t c,
+                             const Strides& s, double inv_h) {
+  return (ap[0][c + s[0]] * u[0][c + s[0]] - ap[0][c] * u[0][c] + ap[1][c + s[1]] * u[1][c + s[1]] -
+          ap[1][c] * u[1][c] + ap[2][c + s[2]] * u[2][c + s[2]] - ap[2][c] * u[2][c]) *
+         inv_h;
 }
 
 /// Gradient of a cell field on the c-face `f` (between cells f - e_c and f).

@@ -168,8 +168,13 @@ void Multigrid::build_level0(const grid::FluidMask& mask) {
   for (int c = 0; c < 3; ++c) {
     lv.a[c].assign(L.size, 0.0);
     const std::int8_t* fs = mask.face_data(c);
+    // cut cells: the face's aperture times 1/h^2 (the operator stays symmetric: it is the
+    // cut-cell divergence of the aperture-weighted gradient)
+    const double* ap = mask.cut_cell() ? mask.aperture_data(c) : nullptr;
     for (std::size_t idx = 0; idx < L.size; ++idx)
-      lv.a[c][idx] = fs[idx] == static_cast<std::int8_t>(FaceState::kActive) ? ih2 : 0.0;
+      lv.a[c][idx] = fs[idx] == static_cast<std::int8_t>(FaceState::kActive)
+                         ? (ap ? ap[idx] * ih2 : ih2)
+                         : 0.0;
     grid::fill_periodic_halo(lv.grid, lv.a[c].data());
   }
   finish_level(lv);

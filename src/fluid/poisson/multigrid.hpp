@@ -4,8 +4,9 @@
 //
 // Operator (cell-centred, finite volume), for every fluid cell c of level l with spacing H:
 //   (A x)_c = ( sum_faces a_f (x_nb - x_c) ) / H^2 ,
-// a_f in [0, 1] the open fraction of face f: on the finest level 1 for an active MAC face and 0
-// for a wall or inflow face (homogeneous Neumann); a face to an outflow ghost keeps x_nb = -x_c
+// a_f in [0, 1] the open fraction of face f: on the finest level 1 for an active MAC face (its
+// aperture in the cut-cell wall form, FluidConfig::wall_form) and 0 for a wall or inflow face
+// (homogeneous Neumann); a face to an outflow ghost keeps x_nb = -x_c
 // (homogeneous Dirichlet on the box face). Coarse levels: cells merged 2x2x2 (fluid if any child
 // is; only the axes of smallest spacing are halved, so a flat box semi-coarsens until isotropic),
 // a_f the mean of the fine faces it covers (rediscretisation on the masked domain, as

@@ -11,7 +11,10 @@
 // printed; the suite runs D/h = 12.7 and 25.4; IBDEM_FULL=1 adds 50.8 (the table in
 // docs/theory/fluid.md). A second case puts the pipe along the diagonal of the box (the wall
 // oblique to the grid, as in the elbow's bend) and requires the same 1% already at D/h = 12.7
-// (a staircase wall gives 12% there).
+// (a staircase wall gives 12% there). The cut-cell wall form (FluidConfig::wall_form = cut_cell)
+// must meet the same 1% in both cases (Poiseuille.CutCellFormWithinOnePercent; Q is then the sum
+// of alpha u h^2, or of kappa_f u h^3 over the box, with the apertures alpha and control-volume
+// fractions kappa_f of grid/cut_cell.hpp).
 // Would catch: a staircase (first-order) or mis-weighted (Shortley-Weller) no-slip wall, a wrong
 // viscous term or body force (Q and U_c to 1 %), and wrong face masks for a pipe oblique to the
 // grid.
@@ -34,7 +37,8 @@ struct Result {
   double linf = 0, l2 = 0, q_quad = 0;  // face-velocity errors / U_c; quadrature error of Q
 };
 
-Result run_pipe(double d_over_h, bool staircase = false) {
+Result run_pipe(double d_over_h, bool staircase = false,
+                fluid::WallForm form = fluid::WallForm::staircase) {
   const double D = 0.0254, R = 0.5 * D, h = D / d_over_h;
   const double nu = 1.0e-6, Uc = 0.01, g = 4.0 * nu * Uc / (R * R);
   // cross-section: the axis on a face centre (cell-centre y, z) at index m
@@ -51,7 +55,8 @@ Result run_pipe(double d_over_h, bool staircase = false) {
   cfg.body_acceleration = {g, 0.0, 0.0};
   cfg.dt = 0.06 * h * h / nu;
   if (staircase) cfg.wall_theta_min = 1.0;  // wall moved onto the nearest solid face
-  cfg.poisson_abs_div = 1e-9 * Uc / h;      // the flow is divergence-free up to round-off
+  cfg.wall_form = form;
+  cfg.poisson_abs_div = 1e-9 * Uc / h;  // the flow is divergence-free up to round-off
   fluid::FluidSolver s(
       grid, [R](const Vec3& x) { return std::hypot(x.y, x.z) - R; }, cfg);
   const long steps = static_cast<long>(std::ceil(2.0 * R * R / nu / cfg.dt));
@@ -70,10 +75,12 @@ Result run_pipe(double d_over_h, bool staircase = false) {
       if (s.mask().face(0, f) != grid::FaceState::kActive) continue;
       const Vec3 x = grid.face_center(0, 1, j, k);
       const double ue = g * (R * R - x.y * x.y - x.z * x.z) / (4.0 * nu);
+      const double ap = s.mask().cut_cell() ? s.mask().aperture_data(0)[f] : 1.0;
+      qq += ue * ap * h * h;
+      if (ap < 1.0) continue;  // cut faces hold the mean over their open part
       const double e = std::abs(s.u(0)[f] - ue) / Uc;
       res.linf = std::max(res.linf, e);
       e2 += e * e;
-      qq += ue * h * h;
       ++nf;
     }
   res.l2 = std::sqrt(e2 / static_cast<double>(nf));
@@ -118,7 +125,7 @@ TEST(Poiseuille, FlowRateAndCentrelineWithinOnePercentAtPaperResolution) {
 /// closed, as in the elbow's bend). U_c = 1 mm/s keeps the advective CFL below 0.3 at the
 /// diffusive step (the discrete u.grad u is not zero here); Q is the volume integral of u.a over
 /// the box, divided by the pipe length in it (L sqrt 2).
-Result run_oblique_pipe(double d_over_h) {
+Result run_oblique_pipe(double d_over_h, fluid::WallForm form = fluid::WallForm::staircase) {
   const double D = 0.0254, R = 0.5 * D, h = D / d_over_h;
   const double nu = 1.0e-6, Uc = 0.001, g = 4.0 * nu * Uc / (R * R);
   int N = static_cast<int>(std::ceil(2.2 * D / h));  // images of the pipe 1.1 D + apart
@@ -148,14 +155,21 @@ Result run_oblique_pipe(double d_over_h) {
   cfg.step_control = fluid::StepControl::kCflAdaptive;
   cfg.cfl = 0.3;
   cfg.diffusion_number = 0.06;
+  cfg.wall_form = form;
   fluid::FluidSolver s(grid, phi, cfg);
   const double T = 2.0 * R * R / nu;
   long steps = 0;
   for (; s.time() < T - 1e-9; ++steps) s.step(T - s.time());
   double sum = 0.0;
-  for (int c = 0; c < 2; ++c)
+  for (int c = 0; c < 2; ++c) {
+    const double* ap = s.mask().cut_cell() ? s.mask().aperture_data(c) : nullptr;
+    const double* vol = s.mask().cut_cell() ? s.mask().volume_data() : nullptr;
+    const auto sc = grid.layout().stride[c];
     for (const auto& run : s.mask().active_faces(c))
-      for (auto f = run.begin; f < run.begin + run.count; ++f) sum += s.u(c)[f];
+      for (auto f = run.begin; f < run.begin + run.count; ++f)
+        // cut cells: u times the fluid volume of the face's control volume (the two half cells)
+        sum += ap ? 0.5 * (vol[f] + vol[f - sc]) * s.u(c)[f] : s.u(c)[f];
+  }
   const double q = sum * h * h * h / (2.0 * L);  // sum (u_x + u_y) h^3 = sqrt2 Q L sqrt2
   const double q_exact = kPi * g * R * R * R * R / (8.0 * nu);
   const double uc = s.u(0)(N / 2, N / 2, m) * std::sqrt(2.0);
@@ -172,6 +186,21 @@ TEST(Poiseuille, ObliquePipeWithinOnePercentAtCoarseResolution) {
     EXPECT_LT(std::abs(r.q_err), 0.01);
     EXPECT_LT(std::abs(r.uc_err), 0.01);
   }
+}
+
+// The cut-cell wall form (FluidConfig::wall_form): the same two requirements (continuity and the
+// pressure now see the true wall; the viscous term is the same Shortley-Weller stencil).
+TEST(Poiseuille, CutCellFormWithinOnePercent) {
+  const Result r = run_pipe(25.4, false, fluid::WallForm::cut_cell);
+  std::printf("cut cells, D/h = 25.4: Q error %+.3e, U_c error %+.3e, max error %.3e, rms %.3e\n",
+              r.q_err, r.uc_err, r.linf, r.l2);
+  EXPECT_LT(std::abs(r.q_err), 0.01);
+  EXPECT_LT(std::abs(r.uc_err), 0.01);
+  const Result o = run_oblique_pipe(12.7, fluid::WallForm::cut_cell);
+  std::printf("cut cells, oblique pipe D/h = 12.7: %ld steps, Q error %+.3e, U_c error %+.3e\n",
+              o.steps, o.q_err, o.uc_err);
+  EXPECT_LT(std::abs(o.q_err), 0.01);
+  EXPECT_LT(std::abs(o.uc_err), 0.01);
 }
 
 TEST(Poiseuille, StaircaseWallFailsTheOnePercentBound) {
