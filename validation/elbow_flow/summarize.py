@@ -3,8 +3,12 @@
 
 Usage: summarize.py OUT_DIR [OUT_DIR ...] --average-from-flow-throughs 1 --results DIR
 
-For each run folder (written by elbow_flow) it reads series.csv and profiles.csv, averages the
-series over t >= (flow-throughs) * 0.2304 m / U, and writes to DIR: summary.csv (one row per U:
+For each folder of post.py's measurements (post.py RUN OUT, from an `ibdem run` of
+cases/elbow_fluid.toml; or a folder of the former driver elbow_flow) it reads series.csv and
+profiles.csv, averages the series over t >= (flow-throughs) * 0.2304 m / U (the drops across
+the two averaging regions: from the series' plane pressures where it has them, the driver's;
+else from planes_mean.csv, the time means over the run's own averaging window), and writes to
+DIR: summary.csv (one row per U:
 mean and standard deviation of the inlet-outlet pressure drop and of the drops across the two
 averaging regions of the paper, with the straight-pipe Poiseuille drop for comparison),
 profiles_U*.csv (copies) and profiles.png (axial velocity over U on the two diameters of the
@@ -54,8 +58,14 @@ def main(argv):
         t0 = flow_throughs * L_CENTRELINE / U
         sel = s["t"] >= t0
         dp = s["dp_inlet_outlet"][sel]
-        dp_h = (s["p_x1.5D"] - s["p_x2.5D"])[sel]
-        dp_v = (s["p_z4D_below_outlet"] - s["p_z3D_below_outlet"])[sel]
+        if "p_x1.5D" in s:
+            dp_h = (s["p_x1.5D"] - s["p_x2.5D"])[sel]
+            dp_v = (s["p_z4D_below_outlet"] - s["p_z3D_below_outlet"])[sel]
+        else:  # post.py: the time means of the plane pressures (fluid_mean.vti)
+            pm = {r["plane"]: float(r["p_mean_Pa"])
+                  for r in csv.DictReader(open(os.path.join(d, "planes_mean.csv")))}
+            dp_h = np.array([pm["p_x1.5D"] - pm["p_x2.5D"]])
+            dp_v = np.array([pm["p_z4D_below_outlet"] - pm["p_z3D_below_outlet"]])
         poiseuille = 32.0 * MU * U / D**2  # Pa/m
         summary.append({
             "U_m_per_s": U,
