@@ -528,7 +528,7 @@ def main():
               "(`make_grains.py`), the same materials, steps and force model. 100 fluid steps "
               "of `single`, `pack` and `fluidise` reproduce the driver's series to every printed "
               "digit (8 significant), except the lateral position and velocity of the single "
-              "grain on the axis (round-off: 1e-21 m, 1e-19 m/s). One difference: the driver "
+              "grain on the axis (round-off, below 1e-20 m and 1e-18 m/s). One difference: the driver "
               "closed both ends of the box with no-slip walls for `single` and `pack`, while a "
               "pipe has an inflow and an outflow face; the case files have the pipe flow "
               "downward with inlet velocity 0 (the top face, next to the release, a no-slip "
