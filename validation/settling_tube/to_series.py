@@ -55,8 +55,9 @@ def levels(inlet):
     return ",".join(f"{u:g}" for u in speeds), f"{hold:g}", f"{ramp:g}"
 
 
-def timing(run):
-    """Steps, wall time and the split from the run's log.txt."""
+def timing(run, dt=None):
+    """Steps, wall time and the split from the run's log.txt (a run that died: steps and wall
+    time from its last progress line)."""
     out = {"status": "no log"}
     path = os.path.join(run, "log.txt")
     if not os.path.exists(path):
@@ -76,6 +77,9 @@ def timing(run):
         out["dem_s"] = f"{float(m.group(4)) * steps / 1e3:.6g}"
         if "wall_s" in out:
             out["ms_per_step"] = f"{1e3 * float(out['wall_s']) / max(1, steps):.6g}"
+    if "steps" not in out and "simulated_s" in out and dt:  # a run that died: its progress
+        out["steps"] = str(int(round(float(out["simulated_s"]) / dt)))
+        out["ms_per_step"] = f"{1e3 * float(out['wall_s']) / max(1, int(out['steps'])):.6g}"
     out["status"] = "ok" if "finished; outputs in" in text else \
         "failed: " + text.strip().splitlines()[-1][:200]
     return out
@@ -146,7 +150,7 @@ def convert(run, out, name):
 
     # timing.txt
     with open(os.path.join(out, "timing.txt"), "w") as f:
-        for k, v in timing(run).items():
+        for k, v in timing(run, dt).items():
             f.write(f"{k} {v}\n")
 
 
