@@ -255,148 +255,244 @@ void DemSystem::step(double dt) {
   ++step_count_;
 }
 
+// The raw arrays and constants the force kernels read and write, gathered once per evaluation
+// (the kernels copy it into locals, so the pointers stay in registers).
+struct DemSystem::ForceArrays {
+  // neighbour list (neighbor_list.hpp)
+  const std::uint32_t* start;
+  const std::uint32_t* near_end;
+  const std::uint32_t* nbr;
+  const std::uint8_t* code;
+  const Vec3* shifts;
+  const std::uint32_t* slab;
+  const unsigned char* slab_far;
+  // per listed pair
+  Vec3* pxi;
+  PairRecord* rec;
+  unsigned char* touch;
+  // per grain
+  Vec3* force;
+  Vec3* torque;
+  const Vec3* x;
+  Vec3* v;
+  Vec3* w;
+  const double* rad;
+  const double* mass;
+  const double* inv_m;
+  const double* inv_i;
+  const Vec3* ext_f;
+  const Vec3* ext_t;
+  const std::uint8_t* motion;
+  const unsigned char* near;  // per grain and wall slot (near_wall_)
+  std::size_t ws;             // wall slots per grain
+  PairCoefficients pc;        // grain-grain coefficients
+  double dt, half, rho_f;
+  Vec3 g;
+};
+
+// Pair kernel: one listed pair q of grain i (Hertz-Mindlin with tangential history, dem_system.hpp
+// "Contacts"): force and torque on i added to (f, t), the reaction scattered into grain j, the
+// pair's record kept; a pair whose contact opened has its spring reset.
+// d: the separation x[i] - x[j] + shifts[code[q]], computed by the caller.
+__attribute__((always_inline)) inline void DemSystem::pair_force(const ForceArrays& a,
+                                                                 std::size_t i, std::uint32_t q,
+                                                                 const Vec3& d, Vec3& f, Vec3& t) {
+  const std::uint32_t j = a.nbr[q];
+  const double ri = a.rad[i], rj = a.rad[j];
+  const double cut = ri + rj;
+  const double d2 = norm2(d);
+  if (d2 >= cut * cut) {
+    if (a.touch[q]) {  // the contact opened: reset its spring
+      a.touch[q] = 0;
+      a.pxi[q] = Vec3{};
+      a.rec[q] = PairRecord{};
+    }
+    return;
+  }
+  a.touch[q] = 1;
+  const double dist = std::sqrt(d2);
+  const Vec3 nrm = d * (1.0 / dist);
+  const double delta = cut - dist;
+  // Contact point at r - delta/2 from each centre, as LIGGGHTS (surface_model_default.h):
+  // it enters the rotational slip velocity and the torque arms (dem/contact/hertz_mindlin.hpp).
+  const double ci = contact_radius(ri, delta), cj = contact_radius(rj, delta);
+  const Vec3 vrel = a.v[i] - a.v[j] - cross(ci * a.w[i] + cj * a.w[j], nrm);
+  const double mi = a.mass[i], mj = a.mass[j];
+  // R* = ri rj/(ri + rj), m* = mi mj/(mi + mj) from one reciprocal
+  const double m_sum = mi + mj;
+  const double inv = 1.0 / (cut * m_sum);
+  const double r_star = ri * rj * m_sum * inv;
+  const double m_star = mi * mj * cut * inv;
+  const ContactForce cf = hertz_mindlin(a.pc, nrm, delta, vrel, r_star, m_star, a.dt, a.pxi[q]);
+  const Vec3 c = cross(nrm, cf.ft);
+  a.rec[q] = PairRecord{cf.ft, cf.fn};
+  f += cf.force;
+  t -= ci * c;
+  a.force[j] -= cf.force;
+  a.torque[j] -= cj * c;
+}
+
+// Pair forces of slab k (the near pairs of its grains, half list, list order) added to both
+// grains of each pair. Most listed pairs do not touch: a branch-free first pass keeps the pairs
+// that touch or must have their spring reset (the others are no-ops of pair_force()), so the
+// contact test mispredicts no branch; pair_force() then runs on those alone, in list order.
+void DemSystem::slab_pair_forces(const ForceArrays& arrays, std::size_t k) {
+  const ForceArrays a = arrays;
+  constexpr std::uint32_t kBatch = 64;
+  std::uint32_t hit[kBatch];
+  Vec3 hit_d[kBatch];
+  for (std::size_t i = a.slab[k]; i < a.slab[k + 1]; ++i) {
+    Vec3 f = a.force[i], t = a.torque[i];
+    const Vec3 xi = a.x[i];
+    const double ri = a.rad[i];
+    for (std::uint32_t q0 = a.start[i]; q0 < a.near_end[i]; q0 += kBatch) {
+      const std::uint32_t q1 = std::min(a.near_end[i], q0 + kBatch);
+      std::uint32_t n_hit = 0;
+      for (std::uint32_t q = q0; q < q1; ++q) {
+        const std::uint32_t j = a.nbr[q];
+        const Vec3 d = xi - a.x[j] + a.shifts[a.code[q]];
+        const double cut = ri + a.rad[j];
+        hit[n_hit] = q;
+        hit_d[n_hit] = d;
+        n_hit += static_cast<std::uint32_t>((norm2(d) < cut * cut) | (a.touch[q] != 0));
+      }
+      for (std::uint32_t h = 0; h < n_hit; ++h) pair_force(a, i, hit[h], hit_d[h], f, t);
+    }
+    a.force[i] = f;
+    a.torque[i] = t;
+  }
+}
+
+// Far pairs (across a periodic slow axis: [near_end[i], start[i+1])), serially in list order.
+void DemSystem::far_pair_forces(const ForceArrays& arrays, std::size_t n) {
+  const ForceArrays a = arrays;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (a.near_end[i] == a.start[i + 1]) continue;
+    Vec3 f = a.force[i], t = a.torque[i];
+    for (std::uint32_t q = a.near_end[i]; q < a.start[i + 1]; ++q) {
+      pair_force(a, i, q, a.x[i] - a.x[a.nbr[q]] + a.shifts[a.code[q]], f, t);
+    }
+    a.force[i] = f;
+    a.torque[i] = t;
+  }
+}
+
+// Wall kernel: the wall contacts of grain i (pipe: n = -outward normal at the nearest point,
+// overlap r + signed distance; plane: n = its normal, overlap r - (x - p).n; R* = r, m* = m),
+// added to (f, t) in slot order, each slot's spring, force, normal and overlap kept. Out of
+// line: only the few grains flagged near a wall need it and the common path stays short.
+__attribute__((noinline)) void DemSystem::wall_forces(const ForceArrays& a, std::size_t i, Vec3& f,
+                                                      Vec3& t) {
+  Particles& p = p_;
+  const std::size_t ws = a.ws;
+  const double dt = a.dt;
+  const PairCoefficients& wc = wall_coef_;
+  const double ri = a.rad[i];
+  const Vec3 xi = a.x[i], vi = a.v[i], wi = a.w[i];
+  const double mi = a.mass[i];
+  // One wall contact: n from the wall to the grain, overlap delta, slot s.
+  auto wall_contact = [&](std::size_t s, const Vec3& nrm, double delta) {
+    const std::size_t slot = i * ws + s;
+    if (delta <= 0.0) {
+      if (wall_delta_[slot] != 0.0 || nonzero(p.wall_xi[slot])) {
+        p.wall_xi[slot] = Vec3{};
+        wall_f_[slot] = Vec3{};
+        wall_ft_[slot] = Vec3{};
+        wall_delta_[slot] = 0.0;
+      }
+      return;
+    }
+    const double ci = contact_radius(ri, delta);  // LIGGGHTS: r - delta/2, walls too
+    const Vec3 vrel = vi - cross(ci * wi, nrm);
+    const ContactForce cf = hertz_mindlin(wc, nrm, delta, vrel, ri, mi, dt, p.wall_xi[slot]);
+    f += cf.force;
+    t -= ci * cross(nrm, cf.ft);
+    wall_f_[slot] = cf.force;
+    wall_ft_[slot] = cf.ft;
+    wall_n_[slot] = nrm;
+    wall_delta_[slot] = delta;
+  };
+  std::size_t s = 0;
+  if (pipe_) {
+    if (a.near[i * ws]) {
+      const geometry::WallQuery wq = pipe_->query(xi, p.wall_hint[i]);
+      p.wall_hint[i] = wq.center.segment;
+      wall_contact(0, -wq.normal, ri + wq.signed_distance);
+    }
+    s = 1;
+  }
+  const std::size_t n_planes = planes_.size();
+  for (std::size_t k = 0; k < n_planes; ++k, ++s) {
+    if (!a.near[i * ws + s]) continue;
+    const geometry::Plane& pl = planes_[k];
+    wall_contact(s, pl.normal, ri - dot(xi - pl.point, pl.normal));
+  }
+}
+
+// Completion of grain i once its pair forces are summed: wall contacts (if flagged near a wall),
+// body force (m - rho_f V) g, external force and torque (fluid coupling); the totals stored in
+// force/torque, then the second half-kick v += dt/2 F/m, w += dt/2 T/I (free grains only).
+__attribute__((always_inline)) inline void DemSystem::finish_grain(const ForceArrays& a,
+                                                                   std::size_t i) {
+  Vec3 f = a.force[i], t = a.torque[i];
+  const double ri = a.rad[i];
+  const std::size_t ws = a.ws;
+  bool any_wall = false;
+  for (std::size_t s = 0; s < ws; ++s) any_wall = any_wall || a.near[i * ws + s];
+  if (any_wall) wall_forces(a, i, f, t);
+  const double volume = (4.0 / 3.0) * kPi * ri * ri * ri;
+  f += (a.mass[i] - a.rho_f * volume) * a.g;
+  f += a.ext_f[i];
+  t += a.ext_t[i];
+  a.force[i] = f;
+  a.torque[i] = t;
+  if (a.motion[i] == static_cast<std::uint8_t>(Motion::free)) {  // fixed, prescribed: held
+    a.v[i] += (a.half * a.inv_m[i]) * f;
+    a.w[i] += (a.half * a.inv_i[i]) * t;
+  }
+}
+
+// finish_grain() for every grain of slab k, in order.
+void DemSystem::finish_slab(const ForceArrays& arrays, std::size_t k) {
+  const ForceArrays a = arrays;
+  for (std::size_t i = a.slab[k]; i < a.slab[k + 1]; ++i) finish_grain(a, i);
+}
+
+// Steps 3.-4. of step(): slab_pair_forces() over the slabs, far_pair_forces(), and
+// finish_slab() on each slab as soon as its pair sums are complete.
 void DemSystem::compute_forces(double dt) {
   const NeighborList& nl = *list_;
   Particles& p = p_;
   const std::size_t n = p.size();
-  const PairCoefficients pc = pair_coef_;
-  const PairCoefficients wc = wall_coef_;
-  const std::uint32_t* start = nl.start.data();
-  const std::uint32_t* near_end = nl.near_end.data();
-  const std::uint32_t* nbr = nl.nbr.data();
-  const std::uint8_t* code = nl.shift.data();
-  const Vec3* shifts = nl.shifts.data();
-  Vec3* pxi = pair_xi_.data();
-  PairRecord* rec = pair_rec_.data();
-  unsigned char* touch = pair_touch_.data();
-  Vec3* force = p.force.data();
-  Vec3* torque = p.torque.data();
-  const Vec3* x = p.x.data();
-  const Vec3* v = p.v.data();
-  const Vec3* w = p.omega.data();
-  const double* rad = p.radius.data();
-  const double* mass = p.mass.data();
-
-  // One pair q of grain i: force on i into (f, t), reaction scattered into j, record kept.
-  // d: the separation x[i] - x[j] + shifts[code[q]], computed by the caller.
-  auto pair = [=](std::size_t i, std::uint32_t q, const Vec3& d, Vec3& f, Vec3& t)
-      __attribute__((always_inline)) {
-    const std::uint32_t j = nbr[q];
-    const double ri = rad[i], rj = rad[j];
-    const double cut = ri + rj;
-    const double d2 = norm2(d);
-    if (d2 >= cut * cut) {
-      if (touch[q]) {  // the contact opened: reset its spring
-        touch[q] = 0;
-        pxi[q] = Vec3{};
-        rec[q] = PairRecord{};
-      }
-      return;
-    }
-    touch[q] = 1;
-    const double dist = std::sqrt(d2);
-    const Vec3 nrm = d * (1.0 / dist);
-    const double delta = cut - dist;
-    // Contact point at r - delta/2 from each centre, as LIGGGHTS (surface_model_default.h):
-    // it enters the rotational slip velocity and the torque arms (dem/contact/hertz_mindlin.hpp).
-    const double ci = contact_radius(ri, delta), cj = contact_radius(rj, delta);
-    const Vec3 vrel = v[i] - v[j] - cross(ci * w[i] + cj * w[j], nrm);
-    const double mi = mass[i], mj = mass[j];
-    // R* = ri rj/(ri + rj), m* = mi mj/(mi + mj) from one reciprocal
-    const double m_sum = mi + mj;
-    const double inv = 1.0 / (cut * m_sum);
-    const double r_star = ri * rj * m_sum * inv;
-    const double m_star = mi * mj * cut * inv;
-    const ContactForce cf = hertz_mindlin(pc, nrm, delta, vrel, r_star, m_star, dt, pxi[q]);
-    const Vec3 c = cross(nrm, cf.ft);
-    rec[q] = PairRecord{cf.ft, cf.fn};
-    f += cf.force;
-    t -= ci * c;
-    force[j] -= cf.force;
-    torque[j] -= cj * c;
-  };
-
-  // Walls, body and external forces, second half-kick of grain i (its pair forces complete).
-  const auto ws = static_cast<std::size_t>(p.wall_slots);
-  const double half = 0.5 * dt;
-  const double rho_f = engine_.fluid_density;
-  const Vec3 g = engine_.gravity;
-  const geometry::PipePath* pipe = pipe_ ? &*pipe_ : nullptr;
-  const geometry::Plane* planes = planes_.data();
-  const std::size_t n_planes = planes_.size();
-  // Wall contacts of grain i, added to (f, t) in slot order: out of line, since only the few
-  // grains flagged near a wall need them and the common path stays short.
-  auto walls =
-      [&, x, v, w, rad, mass ](std::size_t i, Vec3 & f, Vec3 & t) __attribute__((noinline)) {
-    const double ri = rad[i];
-    const Vec3 xi = x[i], vi = v[i], wi = w[i];
-    const double mi = mass[i];
-    // One wall contact: n from the wall to the grain, overlap delta, slot s.
-    auto wall_contact = [&](std::size_t s, const Vec3& nrm, double delta) {
-      const std::size_t slot = i * ws + s;
-      if (delta <= 0.0) {
-        if (wall_delta_[slot] != 0.0 || nonzero(p.wall_xi[slot])) {
-          p.wall_xi[slot] = Vec3{};
-          wall_f_[slot] = Vec3{};
-          wall_ft_[slot] = Vec3{};
-          wall_delta_[slot] = 0.0;
-        }
-        return;
-      }
-      const double ci = contact_radius(ri, delta);  // LIGGGHTS: r - delta/2, walls too
-      const Vec3 vrel = vi - cross(ci * wi, nrm);
-      const ContactForce cf = hertz_mindlin(wc, nrm, delta, vrel, ri, mi, dt, p.wall_xi[slot]);
-      f += cf.force;
-      t -= ci * cross(nrm, cf.ft);
-      wall_f_[slot] = cf.force;
-      wall_ft_[slot] = cf.ft;
-      wall_n_[slot] = nrm;
-      wall_delta_[slot] = delta;
-    };
-    std::size_t s = 0;
-    if (pipe) {
-      if (near_wall_[i * ws]) {
-        const geometry::WallQuery wq = pipe->query(xi, p.wall_hint[i]);
-        p.wall_hint[i] = wq.center.segment;
-        wall_contact(0, -wq.normal, ri + wq.signed_distance);
-      }
-      s = 1;
-    }
-    for (std::size_t k = 0; k < n_planes; ++k, ++s) {
-      if (!near_wall_[i * ws + s]) continue;
-      const geometry::Plane& pl = planes[k];
-      wall_contact(s, pl.normal, ri - dot(xi - pl.point, pl.normal));
-    }
-  };
-  const unsigned char* near = near_wall_.data();
-  const Vec3* ext_f = p.external_force.data();
-  const Vec3* ext_t = p.external_torque.data();
-  const double* inv_m = p.inv_mass.data();
-  const double* inv_i = p.inv_inertia.data();
-  Vec3* vel = p.v.data();
-  Vec3* omg = p.omega.data();
-  const std::uint8_t* mot = p.motion.data();
-  auto finish = [
-    &walls, ws, near, rad, mass, force, torque, rho_f, g, ext_f, ext_t, half, inv_m, inv_i, vel,
-    omg,
-    mot
-  ](std::size_t i) __attribute__((always_inline)) {
-    Vec3 f = force[i], t = torque[i];
-    const double ri = rad[i];
-    bool any_wall = false;
-    for (std::size_t s = 0; s < ws; ++s) any_wall = any_wall || near[i * ws + s];
-    if (any_wall) walls(i, f, t);
-    const double volume = (4.0 / 3.0) * kPi * ri * ri * ri;
-    f += (mass[i] - rho_f * volume) * g;
-    f += ext_f[i];
-    t += ext_t[i];
-    force[i] = f;
-    torque[i] = t;
-    if (mot[i] == static_cast<std::uint8_t>(Motion::free)) {  // fixed, prescribed: held
-      vel[i] += (half * inv_m[i]) * f;
-      omg[i] += (half * inv_i[i]) * t;
-    }
-  };
+  const ForceArrays a{nl.start.data(),
+                      nl.near_end.data(),
+                      nl.nbr.data(),
+                      nl.shift.data(),
+                      nl.shifts.data(),
+                      nl.slab_start.data(),
+                      nl.slab_has_far.data(),
+                      pair_xi_.data(),
+                      pair_rec_.data(),
+                      pair_touch_.data(),
+                      p.force.data(),
+                      p.torque.data(),
+                      p.x.data(),
+                      p.v.data(),
+                      p.omega.data(),
+                      p.radius.data(),
+                      p.mass.data(),
+                      p.inv_mass.data(),
+                      p.inv_inertia.data(),
+                      p.external_force.data(),
+                      p.external_torque.data(),
+                      p.motion.data(),
+                      near_wall_.data(),
+                      static_cast<std::size_t>(p.wall_slots),
+                      pair_coef_,
+                      dt,
+                      0.5 * dt,
+                      engine_.fluid_density,
+                      engine_.gravity};
 
   // Pair forces by slabs (neighbor_list.hpp): even slabs, then odd slabs, each slab serially
   // (force/torque were zeroed by the drift loop of step()). The order of every sum is fixed by
@@ -404,58 +500,24 @@ void DemSystem::compute_forces(double dt) {
   // and k only, so once odd slab k is done, slabs k and k + 1 are complete and are finished in
   // the same task (slab 0 by task 0), except the slabs holding far pairs (across a periodic slow
   // axis), finished after the serial far pass.
-  const std::uint32_t* slab = nl.slab_start.data();
   const std::size_t n_slabs = nl.slab_count();
-  const bool far = nl.has_far_pairs();
-  // Most listed pairs do not touch: a branch-free first pass keeps the pairs that touch or must
-  // have their spring reset (the others are no-ops of pair()), so the contact test mispredicts
-  // no branch; pair() then runs on those alone, in list order (same results).
-  auto slab_pairs = [&](std::size_t k) {
-    constexpr std::uint32_t kBatch = 64;
-    std::uint32_t hit[kBatch];
-    Vec3 hit_d[kBatch];
-    for (std::size_t i = slab[k]; i < slab[k + 1]; ++i) {
-      Vec3 f = force[i], t = torque[i];
-      const Vec3 xi = x[i];
-      const double ri = rad[i];
-      for (std::uint32_t q0 = start[i]; q0 < near_end[i]; q0 += kBatch) {
-        const std::uint32_t q1 = std::min(near_end[i], q0 + kBatch);
-        std::uint32_t n_hit = 0;
-        for (std::uint32_t q = q0; q < q1; ++q) {
-          const std::uint32_t j = nbr[q];
-          const Vec3 d = xi - x[j] + shifts[code[q]];
-          const double cut = ri + rad[j];
-          hit[n_hit] = q;
-          hit_d[n_hit] = d;
-          n_hit += static_cast<std::uint32_t>((norm2(d) < cut * cut) | (touch[q] != 0));
-        }
-        for (std::uint32_t h = 0; h < n_hit; ++h) pair(i, hit[h], hit_d[h], f, t);
-      }
-      force[i] = f;
-      torque[i] = t;
-    }
-  };
-  auto slab_finish = [&](std::size_t k) {
-    for (std::size_t i = slab[k]; i < slab[k + 1]; ++i) finish(i);
-  };
   const std::size_t n_even = (n_slabs + 1) / 2, n_odd = n_slabs / 2;
   // Runs of consecutive slabs per task: two threads on neighbouring thin slabs would share cache
   // lines of the force arrays on every write (false sharing), so tasks are ~1/4 of a thread's
   // share (schedule and thread count do not change the results).
   const int chunk = static_cast<int>(
       std::max<std::size_t>(1, n_even / (4 * static_cast<std::size_t>(omp_get_max_threads()))));
-  const unsigned char* slab_far = nl.slab_has_far.data();
-  auto slab_finish_near = [&](std::size_t k) {
-    if (!slab_far[k]) slab_finish(k);
+  auto finish_near = [&](std::size_t k) {
+    if (!a.slab_far[k]) finish_slab(a, k);
   };
   // Task m of the odd pass: odd slab 2m - 1, then the slabs it completes.
   auto odd_task = [&](std::size_t m) __attribute__((always_inline)) {
-    if (m > 0) slab_pairs(2 * m - 1);
+    if (m > 0) slab_pair_forces(a, 2 * m - 1);
     if (m == 0) {
-      if (n_slabs > 0) slab_finish_near(0);
+      if (n_slabs > 0) finish_near(0);
     } else {
-      slab_finish_near(2 * m - 1);
-      if (2 * m < n_slabs) slab_finish_near(2 * m);
+      finish_near(2 * m - 1);
+      if (2 * m < n_slabs) finish_near(2 * m);
     }
   };
   if (n < kParallelMin || omp_get_max_threads() == 1) {
@@ -465,28 +527,20 @@ void DemSystem::compute_forces(double dt) {
     // task m needs even slabs <= 2m only: every grain sees its sums in the same order as in the
     // two passes, so the results are bit-identical to the parallel path.
     for (std::size_t m = 0; m <= n_odd; ++m) {
-      if (m < n_even) slab_pairs(2 * m);
+      if (m < n_even) slab_pair_forces(a, 2 * m);
       odd_task(m);
     }
   } else {
 #pragma omp parallel for schedule(dynamic, chunk)
-    for (std::size_t m = 0; m < n_even; ++m) slab_pairs(2 * m);
+    for (std::size_t m = 0; m < n_even; ++m) slab_pair_forces(a, 2 * m);
 #pragma omp parallel for schedule(dynamic, chunk)
     for (std::size_t m = 0; m <= n_odd; ++m) odd_task(m);
   }
-  if (far) {
+  if (nl.has_far_pairs()) {
     // Far pairs (across a periodic slow axis), serially in list order, then the slabs they touch.
-    for (std::size_t i = 0; i < n; ++i) {
-      if (near_end[i] == start[i + 1]) continue;
-      Vec3 f = force[i], t = torque[i];
-      for (std::uint32_t q = near_end[i]; q < start[i + 1]; ++q) {
-        pair(i, q, x[i] - x[nbr[q]] + shifts[code[q]], f, t);
-      }
-      force[i] = f;
-      torque[i] = t;
-    }
+    far_pair_forces(a, n);
     for (std::size_t k = 0; k < n_slabs; ++k) {
-      if (slab_far[k]) slab_finish(k);
+      if (a.slab_far[k]) finish_slab(a, k);
     }
   }
 }

@@ -204,7 +204,16 @@ class DemSystem {
   void build_from_reference();
   void detach_history();
   void append_wall_contacts(std::vector<ContactInfo>& out) const;
+  // Force evaluation (step 3.-4.), dem_system.cpp: compute_forces() composes the kernels below.
+  struct ForceArrays;  // the raw arrays and constants the kernels use, gathered once per call
   void compute_forces(double dt);
+  static void pair_force(const ForceArrays& a, std::size_t i, std::uint32_t q, const Vec3& d,
+                         Vec3& f, Vec3& t);
+  void slab_pair_forces(const ForceArrays& a, std::size_t slab);
+  void far_pair_forces(const ForceArrays& a, std::size_t n);
+  void wall_forces(const ForceArrays& a, std::size_t i, Vec3& f, Vec3& t);
+  void finish_grain(const ForceArrays& a, std::size_t i);
+  void finish_slab(const ForceArrays& a, std::size_t slab);
   std::size_t remove_where(const std::vector<unsigned char>& remove);
 
   ParticleConfig particle_;
