@@ -10,17 +10,17 @@
 // point, and the flow runs along a wall that crosses the grid at every angle. Errors of the face
 // velocities against u_theta . e_c at the face centres, over the faces whose four corners are in
 // the fluid (the same set for both forms), in rms (L2) and max (Linf), relative to the maximum
-// speed, at D2/h = 2 R2/h = 12.7 and 25.4 (IBDEM_FULL=1 adds 50.8: 60 s more), Re = U_max (R2 -
-// R1) / nu = 35, R1 = 0.45 R2. Requirement (what the cut-cell form shows today; docs/theory/
-// fluid.md, "The cut-cell wall", has the table of both forms): from D2/h = 25.4 on its L2 and Linf
-// errors are below the staircase's, and its L2 error converges at order >= 1.4 between the last
-// two resolutions. (Issue
-// 14 asks for >= 1.8 in L2 and >= 1.5 in Linf: not reached yet, both forms' largest errors sit on
-// the faces within h of the inner, convex cylinder.)
+// speed, at D2/h = 2 R2/h = 12.7 and 25.4 (IBDEM_FULL=1 adds 50.8), Re = U_max (R2 - R1) / nu =
+// 35, R1 = 0.45 R2. The same for a swirl in a pipe r < R2 (f = G r e_theta, u_theta = G r (R2^2 -
+// r^2) / (8 nu), the wall concave as in the elbow, the same U_max). Requirement, for each flow
+// (what the cut-cell form shows today; docs/theory/fluid.md, "The cut-cell wall", has the tables
+// of both forms): from D2/h = 25.4 on its L2 and Linf errors are below the staircase's, and its L2
+// error converges at order >= 1.4 between the last two resolutions. (Issue 14 asks for >= 1.8 in
+// L2 and >= 1.5 in Linf: not reached yet; in both forms the largest errors are on the wall-normal
+// component of the faces within h of the wall where the wall is nearly parallel to a grid plane.)
 // (2) The pressure solve on the paper's elbow (h = 2 mm, IBDEM_FULL=1 adds 1 mm; U = 0.1 m/s, 60
-// steps from rest): the
-// mean MG-PCG iterations per step of the cut-cell form within 20 % of the staircase's (the
-// apertures enter the Poisson coefficients; the multigrid is unchanged).
+// steps from rest): the mean MG-PCG iterations per step of the cut-cell form within 20 % of the
+// staircase's (the apertures enter the Poisson coefficients; the multigrid is unchanged).
 // Would catch: apertures that do not match the divergence (the projection would not converge or
 // leave a divergence), a non-symmetric Poisson operator (PCG stalls), advective fluxes not through
 // the apertures (the first-order error at the wall comes back), a broken small-cell rule (NaN).
@@ -47,12 +47,16 @@ struct CouetteResult {
   long steps = 0;
 };
 
-CouetteResult run_couette(double d_over_h, WallForm form) {
+// annulus: the Couette flow above; else the swirl in a pipe r < R2 driven by f = G r e_theta,
+// u_theta = G r (R2^2 - r^2) / (8 nu) (the wall concave, as in the elbow).
+CouetteResult run_couette(double d_over_h, WallForm form, bool annulus = true) {
   const double R2 = 0.0127, R1 = 0.45 * R2, h = 2.0 * R2 / d_over_h;
+  const double r_in = annulus ? R1 : 0.0;  // the inner edge of the fluid
   const double nu = 1.0e-6, rho = 1000.0;
   const double cy = 0.00031, cz = -0.00017;  // the axis off the grid lines
   // the exact profile for G = 1, then G scaled to Re = U_max (R2 - R1) / nu = 35
   auto base = [&](double r, double A, double B) {
+    if (!annulus) return r * (R2 * R2 - r * r) / (8.0 * nu);
     return -0.5 / nu * r * std::log(r) + A * r + B / r;
   };
   // A R + B / R = (1 / 2 nu) R ln R at R1 and R2
@@ -61,10 +65,10 @@ CouetteResult run_couette(double d_over_h, WallForm form) {
   const double A = (k1 / R2 - k2 / R1) / det, B = (R1 * k2 - R2 * k1) / det;
   double umax1 = 0.0;
   for (int q = 0; q <= 1000; ++q) {
-    const double r = R1 + (R2 - R1) * q / 1000.0;
+    const double r = r_in + (R2 - r_in) * q / 1000.0;
     umax1 = std::max(umax1, std::abs(base(r, A, B)));
   }
-  const double Umax = 35.0 * nu / (R2 - R1), G = Umax / umax1;
+  const double Umax = 35.0 * nu / (R2 - R1), G = Umax / umax1;  // the same speed for both flows
   auto u_exact = [&](double r) { return G * base(r, A, B); };
   const int m = static_cast<int>(std::ceil(R2 / h)) + 2;
   const int n = (2 * m + 7) / 8 * 8;
@@ -73,7 +77,7 @@ CouetteResult run_couette(double d_over_h, WallForm form) {
   grid::Grid grid({0.0, -0.5 * n * h, -0.5 * n * h}, h, {4, n, n}, faces);
   auto phi = [&](const Vec3& x) {
     const double r = std::hypot(x.y - cy, x.z - cz);
-    return std::max(r - R2, R1 - r);
+    return annulus ? std::max(r - R2, R1 - r) : r - R2;
   };
   fluid::FluidConfig cfg;
   cfg.density = rho;
@@ -92,11 +96,14 @@ CouetteResult run_couette(double d_over_h, WallForm form) {
         const grid::Index3 q = L.unindex(f);
         const Vec3 x = grid.face_center(c, q.i, q.j, q.k);
         const double y = x.y - cy, z = x.z - cz, r2 = y * y + z * z;
-        s.face_forcing(c)[f] = G * (c == 1 ? -z : y) / r2;  // (G / r) e_theta
+        // (G / r) e_theta, or G r e_theta
+        s.face_forcing(c)[f] = G * (c == 1 ? -z : y) / (annulus ? r2 : 1.0);
       }
   // 10 decay times of the slowest mode, nu (pi / (R2 - R1))^2 (what is left, 5e-5, is far below
   // the errors measured)
-  const double T = 10.0 * (R2 - R1) * (R2 - R1) / (kPi * kPi * nu);
+  // (the swirl: nu (j_11 / R2)^2, j_11 = 3.8317 the first zero of J_1)
+  const double T = annulus ? 10.0 * (R2 - R1) * (R2 - R1) / (kPi * kPi * nu)
+                           : 10.0 * R2 * R2 / (3.8317 * 3.8317 * nu);
   CouetteResult res;
   res.d_over_h = d_over_h;
   double it_sum = 0.0;
@@ -135,12 +142,12 @@ CouetteResult run_couette(double d_over_h, WallForm form) {
     const int nq = 2000;
     double sum = 0.0;
     for (int q = 0; q < nq; ++q) {
-      const double rr = R1 + (r - R1) * (q + 0.5) / nq;
+      const double rr = r_in + (r - r_in) * (q + 0.5) / nq;
       sum += rho * u_exact(rr) * u_exact(rr) / rr;
     }
-    return sum * (r - R1) / nq;
+    return sum * (r - r_in) / nq;
   };
-  const double ra = R1 + 0.25 * (R2 - R1), rb = R2 - 0.25 * (R2 - R1);
+  const double ra = r_in + 0.25 * (R2 - r_in), rb = R2 - 0.25 * (R2 - r_in);
   double pa = 0, pb = 0;
   int na = 0, nb = 0;
   for (const auto& run : s.mask().fluid_cells())
@@ -162,16 +169,19 @@ CouetteResult run_couette(double d_over_h, WallForm form) {
   return res;
 }
 
-TEST(CutCellFlow, CouetteInAnAnnulusCutCellsBeatTheStaircase) {
+// Both forms at D2/h = 12.7, 25.4 (and 50.8 with IBDEM_FULL): the table, and the requirement.
+void check_table(bool annulus) {
   const bool full = std::getenv("IBDEM_FULL") != nullptr;
   std::vector<double> dhs{12.7, 25.4};
   if (full) dhs.push_back(50.8);
   std::printf(
-      "| form | D2/h | steps | PCG it/step | L2 | Linf | dp error | order L2 | order Linf |\n");
+      "%s\n| form | D2/h | steps | PCG it/step | L2 | Linf | dp error | order L2 | order "
+      "Linf |\n",
+      annulus ? "annulus" : "swirl in a pipe");
   std::vector<CouetteResult> cut, stair;
   for (WallForm form : {WallForm::staircase, WallForm::cut_cell}) {
     std::vector<CouetteResult> res;
-    for (double dh : dhs) res.push_back(run_couette(dh, form));
+    for (double dh : dhs) res.push_back(run_couette(dh, form, annulus));
     for (std::size_t i = 0; i < res.size(); ++i) {
       const CouetteResult& r = res[i];
       std::printf("| %s | %.1f | %ld | %.2f | %.3e | %.3e | %+.3e |",
@@ -193,6 +203,9 @@ TEST(CutCellFlow, CouetteInAnAnnulusCutCellsBeatTheStaircase) {
   const std::size_t last = cut.size() - 1;
   EXPECT_GE(std::log2(cut[last - 1].l2 / cut[last].l2), 1.4);
 }
+
+TEST(CutCellFlow, CouetteInAnAnnulusCutCellsBeatTheStaircase) { check_table(true); }
+TEST(CutCellFlow, SwirlInAPipeCutCellsBeatTheStaircase) { check_table(false); }
 
 double elbow_iterations(WallForm form, int steps, double h = 0.002) {
   const geometry::PipePath pipe(geometry::PipeSpec::paper_elbow());
