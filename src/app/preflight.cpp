@@ -208,7 +208,7 @@ PreflightReport preflight(const io::Case& c) {
   // as the run builds them.
   const RunDomain domain = make_run_domain(c);
   r.initial_grains = initial_grains(c, domain).size();
-  StopConditions::check_column(c.stop.steady, RunOutputs::series_header());
+  StopConditions::check_columns(c.stop, RunOutputs::series_header());
   r.estimate = estimate(c, static_cast<double>(r.initial_grains));
   r.memory = available_memory();
   const double need = r.estimate.memory_total();

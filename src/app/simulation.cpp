@@ -10,6 +10,7 @@
 #include "app/initial_grains.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/rng.hpp"
 #include "fluid/resample.hpp"
 #include "io/checkpoint/archive.hpp"
 #include "io/checkpoint/checkpoint_store.hpp"
@@ -39,7 +40,7 @@ Simulation::Simulation(const io::Case& c, fs::path out, Log& log)
       outputs_(c, out_, domain_.lower, domain_.upper),
       traces_(c, out_),
       stop_(c.stop) {
-  StopConditions::check_column(c.stop.steady, RunOutputs::series_header());
+  StopConditions::check_columns(c.stop, RunOutputs::series_header());
   // The step counts, by the rules validate() checks (io/config/case.hpp); 0: none.
   steps_total_ = io::fluid_step_count(c);
   steps_per_output_ = io::steps_per_interval(c, c.output.every, "output.every");
@@ -218,8 +219,20 @@ void Simulation::place_initial() {
   const std::vector<io::GrainSpec> grains = initial_grains(case_, domain_);
   place_grains(*dem_, grains);
   if (!grains.empty()) log_.info("initial grains: " + std::to_string(grains.size()) + " placed");
+  // The initial velocity, and on the components it leaves zero the noise: a fixed function of
+  // the face (its position in half cells seeds the generator), so every thread count and every
+  // rerun start alike.
   const Vec3 u0 = case_.initial.fluid_velocity;
-  if (fluid_ && norm(u0) > 0.0) fluid_->set_velocity([u0](int c, const Vec3&) { return u0[c]; });
+  const double amp = case_.initial.fluid_velocity_noise * norm(u0), h = io::cell_size(case_);
+  if (fluid_ && norm(u0) > 0.0)
+    fluid_->set_velocity([u0, amp, h](int c, const Vec3& x) {
+      if (u0[c] != 0.0 || !(amp > 0.0)) return u0[c];
+      const auto key = [&](int a) {
+        return static_cast<std::uint64_t>(std::lround(2.0 * x[a] / h));
+      };
+      Rng rng(static_cast<std::uint64_t>(c) + 3 * (key(0) + 8192 * (key(1) + 8192 * key(2))));
+      return amp * rng.uniform(-1.0, 1.0);
+    });
 }
 
 // --- outputs -----------------------------------------------------------------------------------
@@ -270,7 +283,9 @@ void Simulation::advance_fluid() {
   const fluid::FluidSolver& f = *fluid_;
   const double target = static_cast<double>(fluid_step_ + 1) * dt_f;
   for (double left = target - f.time(); left > 1e-9 * dt_f; left = target - f.time()) {
-    const double k = std::max(1.0, std::ceil(left / (0.999 * f.stable_step())));
+    // Within 1e-9 of the stable step one sub-step does (the solver takes min(left, stable): a
+    // sliver below 1e-9 dt_f ends the loop untaken).
+    const double k = std::max(1.0, std::ceil(left / f.stable_step() - 1e-9));
     const fluid::StepReport& r = solver_step(left / k);
     fluid_dt_ = r.dt;
     poisson_iterations_ += r.poisson.iterations;
@@ -304,7 +319,7 @@ bool Simulation::run() {
     traces_.sample(*dem_, true);
     outputs_.write(snapshot());
     if (fluid_) {
-      const bool images = steps_per_fluid_output_ > 0;
+      const bool images = case_.output.fluid_every > 0.0;  // (longer than the run: first, last)
       outputs_.write_fluid(snapshot(), *averages_, images, images || fluid_step_ == steps_total_);
     }
     write_checkpoint();
@@ -334,7 +349,7 @@ bool Simulation::run() {
       end = end || !stop_reason_.empty();
     }
     if (fluid_ && (every(steps_per_fluid_output_) || end)) {
-      const bool images = steps_per_fluid_output_ > 0;
+      const bool images = case_.output.fluid_every > 0.0;  // (longer than the run: first, last)
       outputs_.write_fluid(snapshot(), *averages_, images, images || end);
     }
     const bool stop = g_stop_requested.load();
@@ -346,7 +361,9 @@ bool Simulation::run() {
       return false;
     }
     if (!stop_reason_.empty()) {
-      log_.info("stop condition at t = " + io::format_number(time()) + " s: " + stop_reason_);
+      char t[32];  // n dt to 9 digits (its last bits are the rounding of the product)
+      std::snprintf(t, sizeof t, "%.9g", time());
+      log_.info(std::string("stop condition at t = ") + t + " s: " + stop_reason_);
       break;
     }
   }

@@ -31,12 +31,25 @@ double as_double(const io::CsvSeries::Value& v) {
   return std::visit([](auto x) { return static_cast<double>(x); }, v);
 }
 
+// A series column of the row, or a grain column now; NaN if absent.
+double column_value(const std::string& name, std::span<const std::string> header,
+                    std::span<const io::CsvSeries::Value> row, const dem::DemSystem& dem) {
+  const auto it = std::find(header.begin(), header.end(), name);
+  if (it != header.end()) return as_double(row[static_cast<std::size_t>(it - header.begin())]);
+  std::uint64_t id = 0;
+  std::string col;
+  if (parse_grain_column(name, id, col))
+    if (const auto x = GrainTraces::value(dem, id, col)) return *x;
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
 }  // namespace
 
 StopConditions::StopConditions(const io::StopConfig& c) : c_(c) {}
 
 void StopConditions::check_column(const std::string& column,
-                                  std::span<const std::string> series_header) {
+                                  std::span<const std::string> series_header,
+                                  const std::string& key) {
   if (column.empty()) return;
   if (std::find(series_header.begin(), series_header.end(), column) != series_header.end()) return;
   std::uint64_t id = 0;
@@ -51,7 +64,7 @@ void StopConditions::check_column(const std::string& column,
   }
   std::string list;
   for (const auto& h : series_header) list += (list.empty() ? "" : ", ") + h;
-  throw InputError("stop.steady", column,
+  throw InputError(key, column,
                    "names no series.csv column (" + list +
                        ") and no grain column \"grain<ID>.<x|y|z|vx|...|fluid_fx|...>\"");
 }
@@ -67,17 +80,17 @@ std::string StopConditions::test(double t, std::span<const std::string> header,
       return "the grains' kinetic energy, " + io::float_text(ke) + " J, is below " +
              io::float_text(c_.kinetic_energy_below) + " J (stop.kinetic_energy_below)";
   }
-  if (c_.steady.empty()) return "";
-  double v = std::numeric_limits<double>::quiet_NaN();
-  const auto it = std::find(header.begin(), header.end(), c_.steady);
-  if (it != header.end()) {
-    v = as_double(row[static_cast<std::size_t>(it - header.begin())]);
-  } else {
-    std::uint64_t id = 0;
-    std::string col;
-    if (parse_grain_column(c_.steady, id, col))
-      if (const auto x = GrainTraces::value(dem, id, col)) v = *x;
+  if (!c_.quantity.empty()) {
+    const double q = column_value(c_.quantity, header, row, dem);
+    if (q < c_.below)
+      return c_.quantity + " = " + io::float_text(q) + " is below " + io::float_text(c_.below) +
+             " (stop.below)";
+    if (q > c_.above)
+      return c_.quantity + " = " + io::float_text(q) + " is above " + io::float_text(c_.above) +
+             " (stop.above)";
   }
+  if (c_.steady.empty()) return "";
+  const double v = column_value(c_.steady, header, row, dem);
   if (!std::isfinite(v)) {  // absent or not a number: the window starts afresh
     window_.clear();
     return "";

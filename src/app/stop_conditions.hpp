@@ -2,8 +2,9 @@
 // StopConditions: the [stop] rules of a case (docs/case-file.md), tested at each output instant
 // from stop.after on: the grains' total kinetic energy below stop.kinetic_energy_below; a column
 // steady, its (max - min) / |mean| over the output instants of the last stop.steady_window s
-// below stop.steady_tolerance (a series.csv column, or "grain<ID>.<column>" of a traced
-// quantity, app/grain_traces.hpp). The window's samples are part of the checkpoint, so a
+// below stop.steady_tolerance; a column (stop.quantity) below stop.below or above stop.above
+// (each a series.csv column, or "grain<ID>.<column>" of a traced quantity,
+// app/grain_traces.hpp). The window's samples are part of the checkpoint, so a
 // restarted run stops where the uninterrupted one does.
 #include <cstdint>
 #include <deque>
@@ -21,9 +22,15 @@ namespace ibdem::app {
 class StopConditions {
  public:
   explicit StopConditions(const io::StopConfig& c);
-  /// Throws InputError (key stop.steady) if the column names neither a series.csv column nor a
+  /// Throws InputError (naming `key`) if the column names neither a series.csv column nor a
   /// trace column of a grain ("grain<ID>.<column>").
-  static void check_column(const std::string& column, std::span<const std::string> series_header);
+  static void check_column(const std::string& column, std::span<const std::string> series_header,
+                           const std::string& key = "stop.steady");
+  /// Both columns of a case's [stop] (stop.steady, stop.quantity).
+  static void check_columns(const io::StopConfig& c, std::span<const std::string> series_header) {
+    check_column(c.steady, series_header, "stop.steady");
+    check_column(c.quantity, series_header, "stop.quantity");
+  }
 
   /// At an output instant t: the series row just written (with its header) and the grains.
   /// Returns why the run stops, or "" to go on.

@@ -76,4 +76,8 @@ struct FluidConfig {
   MultigridOptions multigrid;
 };
 
+/// The rules of a FluidConfig on its own values (InputError naming "fluid.<member>"): the one
+/// definition, applied by the solver's constructor and by io::validate for a case.
+void check_config(const FluidConfig& c);
+
 }  // namespace ibdem::fluid

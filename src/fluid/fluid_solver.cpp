@@ -27,7 +27,6 @@ double InletSchedule::at(double t) const {
   return points.back().second;
 }
 
-namespace {
 void check_config(const FluidConfig& c) {
   auto bad = [](const char* key, double v, const char* why) {
     throw InputError(std::string("fluid.") + key, std::to_string(v), why);
@@ -46,6 +45,8 @@ void check_config(const FluidConfig& c) {
   if (!(c.cut_cell_advection_floor > 0 && c.cut_cell_advection_floor <= 1))
     bad("cut_cell_advection_floor", c.cut_cell_advection_floor, "must be in (0, 1]");
 }
+
+namespace {
 
 grid::CutCellOptions cut_options(const FluidConfig& c) {
   grid::CutCellOptions o;

@@ -141,6 +141,10 @@ struct InitialConfig {
   std::string grains_file;
   std::optional<LatticeSpec> lattice;
   Vec3 fluid_velocity;  // m/s: the fluid's uniform velocity at t = 0 (then projected)
+  /// Amplitude, as a fraction of |fluid_velocity|, of a uniform noise in [-1, 1) on the velocity
+  /// components that fluid_velocity leaves zero: a fixed function of each face's position, to
+  /// seed an instability (e.g. a sphere's wake above Re ~ 210) reproducibly.
+  double fluid_velocity_noise = 0.0;
 };
 
 /// [stop]: conditions that end a run before time.end (checked at each output instant, from
@@ -154,6 +158,11 @@ struct StopConfig {
   std::string steady;
   double steady_window = 0.0;      // s
   double steady_tolerance = 1e-3;  // -
+  /// A series.csv or grain column ("grain<ID>.<column>") whose value ends the run when it falls
+  /// below `below` or rises above `above` (NaN: that bound off; "": off).
+  std::string quantity;
+  double below = std::numeric_limits<double>::quiet_NaN();
+  double above = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct Case {

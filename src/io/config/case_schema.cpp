@@ -736,6 +736,24 @@ std::vector<SchemaEntry> build_schema() {
   s.push_back(field(
       "fluid.cfl", "-", "Courant number of the adaptive step, in (0, 0.5]",
       [](auto& c) -> auto& { return c.fluid.cfl; }));
+  s.push_back(choice<fluid::WallForm>(
+      "fluid.wall",
+      "the pipe wall in continuity, advection and the pressure gradient: \"staircase\" closes "
+      "the faces between fluid and solid cells (the viscous term sees the true wall, "
+      "Shortley-Weller); \"cut_cell\" weights each face by its open fraction and each cell by "
+      "its fluid fraction (docs/theory/fluid.md; under validation, issue 14)",
+      [](auto& c) -> auto& { return c.fluid.wall_form; },
+      {{"staircase", fluid::WallForm::staircase}, {"cut_cell", fluid::WallForm::cut_cell}}));
+  s.push_back(field(
+      "fluid.cut_cell_min_fraction", "-",
+      "cut_cell: a cell whose fluid volume fraction is below this is solid (small cells), in "
+      "[0, 0.5)",
+      [](auto& c) -> auto& { return c.fluid.cut_cell_min_fraction; }));
+  s.push_back(field(
+      "fluid.cut_cell_advection_floor", "-",
+      "cut_cell: the fluid fraction a face's advective flux sum is divided by is at least this, "
+      "in (0, 1]",
+      [](auto& c) -> auto& { return c.fluid.cut_cell_advection_floor; }));
   s.push_back(field(
       "fluid.diffusion_number", "-",
       "bound of the adaptive step on the viscous number nu dt / h^2, in (0, 1/12) (AB2 "
@@ -983,6 +1001,12 @@ std::vector<SchemaEntry> build_schema() {
       "the fluid's uniform velocity at t = 0 in its cells (the first projection makes it "
       "divergence-free), e.g. an impulsive start",
       [](auto& c) -> auto& { return c.initial.fluid_velocity; }));
+  s.push_back(field(
+      "initial.fluid_velocity_noise", "-",
+      "a uniform noise in [-1, 1) times this fraction of |initial.fluid_velocity| on the "
+      "components it leaves zero, a fixed function of each face's position (reproducible), to "
+      "seed an instability",
+      [](auto& c) -> auto& { return c.initial.fluid_velocity_noise; }));
   // [stop]
   s.push_back(field(
       "stop.after", "s", "no stop condition is checked before this time",
@@ -1004,6 +1028,17 @@ std::vector<SchemaEntry> build_schema() {
   s.push_back(field(
       "stop.steady_tolerance", "-", "the relative range that counts as steady",
       [](auto& c) -> auto& { return c.stop.steady_tolerance; }));
+  s.push_back(field(
+      "stop.quantity", "-",
+      "stop when this column (series.csv, or \"grain<ID>.<column>\") falls below stop.below or "
+      "rises above stop.above at an output instant (\"\": off)",
+      [](auto& c) -> auto& { return c.stop.quantity; }));
+  s.push_back(field(
+      "stop.below", "(the column's)", "the lower bound of stop.quantity (nan: none)",
+      [](auto& c) -> auto& { return c.stop.below; }));
+  s.push_back(field(
+      "stop.above", "(the column's)", "the upper bound of stop.quantity (nan: none)",
+      [](auto& c) -> auto& { return c.stop.above; }));
   return s;
 }
 

@@ -174,8 +174,17 @@ void validate_initial_and_stop(const Case& c) {
       throw InputError("domain.planes[" + std::to_string(i) + "]", vec(p.normal),
                        "a plane needs a finite point and a finite, non-zero normal");
   }
+  if (!(c.initial.fluid_velocity_noise >= 0.0 && c.initial.fluid_velocity_noise <= 1.0))
+    throw InputError("initial.fluid_velocity_noise", num(c.initial.fluid_velocity_noise),
+                     "must be in [0, 1] (a fraction of |initial.fluid_velocity|)");
   const auto& st = c.stop;
   non_negative("stop.after", st.after);
+  if (!st.quantity.empty() && std::isnan(st.below) && std::isnan(st.above))
+    throw InputError("stop.quantity", st.quantity, "needs stop.below or stop.above");
+  if (st.quantity.empty() && !(std::isnan(st.below) && std::isnan(st.above)))
+    throw InputError(std::isnan(st.below) ? "stop.above" : "stop.below",
+                     num(std::isnan(st.below) ? st.above : st.below),
+                     "bounds stop.quantity, which is not set");
   non_negative("stop.kinetic_energy_below", st.kinetic_energy_below);
   if (!st.steady.empty()) {
     positive("stop.steady_window", st.steady_window,
@@ -261,6 +270,7 @@ void validate(const Case& c) {
   if (!(c.fluid.poisson_rel_tol > 0.0 && c.fluid.poisson_rel_tol < 1.0))
     throw InputError("fluid.poisson_tolerance", num(c.fluid.poisson_rel_tol),
                      "must be in (0, 1): a relative residual");
+  fluid::check_config(c.fluid);  // the fluid module's own rules (cut-cell settings, ...)
   if (!(c.fluid.poisson_max_iter >= 1))
     throw InputError("fluid.poisson_max_iterations", std::to_string(c.fluid.poisson_max_iter),
                      "must be >= 1");

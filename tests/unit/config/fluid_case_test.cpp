@@ -105,9 +105,13 @@ TEST(FluidCase, AdaptiveStepLiftsOnlyTheCourantRuleAndFluidModeTheDemRule) {
   // With grains (mode "none") the DEM step rule still applies.
   invalid({"time.fluid_step=0.02", "output.every=0.1", "fluid.step_control=\"adaptive\""},
           "time.dem_substeps", "Hertz contact time");
-  // The viscous limit applies to adaptive steps too: nu dt / h^2 = 1e-3 * 1e-3 / 1e-6 = 1.
-  invalid({"coupling.mode=\"fluid\"", "fluid.step_control=\"adaptive\"", "fluid.viscosity=1.0"},
-          "time.fluid_step", "viscous number");
+  // The viscous limit on time.fluid_step applies to fixed steps (nu dt / h^2 = 1e-3 * 1e-3 /
+  // 1e-6 = 1); adaptive sub-steps keep fluid.diffusion_number themselves.
+  invalid({"coupling.mode=\"fluid\"", "fluid.viscosity=1.0"}, "time.fluid_step", "viscous number");
+  EXPECT_NO_THROW(validate(
+      rc({"coupling.mode=\"fluid\"", "fluid.step_control=\"adaptive\"", "fluid.viscosity=1.0"})));
+  invalid({"fluid.step_control=\"adaptive\"", "fluid.diffusion_number=0.1"},
+          "fluid.diffusion_number", "1/12");
 }
 
 TEST(FluidCase, FluidGridNeedsOpenEndsOnBoxFaces) {
