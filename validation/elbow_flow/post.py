@@ -70,6 +70,12 @@ def axis_side(t):
     return a, 1 if t[a] > 0 else 0
 
 
+def duration(text):
+    """Seconds of a log's duration text: "30.2s", "1m50s", "2h03m10s"."""
+    m = re.fullmatch(r"(?:(\d+)h)?(?:(\d+)m)?([\d.]+)s", text)
+    return 3600.0 * int(m.group(1) or 0) + 60.0 * int(m.group(2) or 0) + float(m.group(3))
+
+
 def box_faces(pipe):
     """(axis, side) of the inlet and outlet faces of the pipe's box (fluid/pipe_grid.cpp)."""
     a_in, s_in = axis_side(pipe.segments[0].t0)
@@ -235,8 +241,8 @@ def main():
                 f"fluid_cells {fluid_cells}\nsource ibdem run ({case.get('title', '')})\n")
     log = open(os.path.join(a.run, "log.txt")).read() if os.path.exists(
         os.path.join(a.run, "log.txt")) else ""
-    done = re.findall(r"elapsed ([\d.eE+-]+)s", log)
-    wall = float(done[-1]) if done else math.nan
+    done = re.findall(r"elapsed ((?:\d+h)?(?:\d+m)?[\d.]+s)", log)
+    wall = duration(done[-1]) if done else math.nan
     n_steps = int(steps.max())
     it = se["poisson_iterations"][steps > 0]
     threads = "?"

@@ -55,9 +55,15 @@ def levels(inlet):
     return ",".join(f"{u:g}" for u in speeds), f"{hold:g}", f"{ramp:g}"
 
 
+def duration(text):
+    """Seconds of a log's duration text: "30.2s", "1m50s", "2h03m10s"."""
+    m = re.fullmatch(r"(?:(\d+)h)?(?:(\d+)m)?([\d.]+)s", text)
+    return 3600.0 * int(m.group(1) or 0) + 60.0 * int(m.group(2) or 0) + float(m.group(3))
+
+
 def timing(run, dt=None):
-    """Steps, wall time and the split from the run's log.txt (a run that died: steps and wall
-    time from its last progress line)."""
+    """Steps, wall time (the run's elapsed time) and the split from the run's log.txt (a run
+    that died: its last complete step, the elapsed time of its last progress line)."""
     out = {"status": "no log"}
     path = os.path.join(run, "log.txt")
     if not os.path.exists(path):
@@ -65,10 +71,11 @@ def timing(run, dt=None):
     text = open(path).read()
     m = re.search(r"mean wall time over (\d+) steps: fluid ([\d.eE+-]+) ms, IB ([\d.eE+-]+) ms, "
                   r"DEM \(\d+ sub-steps\) ([\d.eE+-]+) ms", text)
-    done = re.findall(r"t = ([\d.eE+-]+) s / [\d.eE+-]+ s .*elapsed ([\d.eE+-]+)s", text)
+    done = re.findall(r"t = ([\d.eE+-]+) s / [\d.eE+-]+ s .*elapsed ((?:\d+h)?(?:\d+m)?[\d.]+s)",
+                      text)
     if done:
         out["simulated_s"] = done[-1][0]
-        out["wall_s"] = done[-1][1]
+        out["wall_s"] = f"{duration(done[-1][1]):.6g}"
     if m:
         steps = int(m.group(1))
         out["steps"] = str(steps)
@@ -77,8 +84,13 @@ def timing(run, dt=None):
         out["dem_s"] = f"{float(m.group(4)) * steps / 1e3:.6g}"
         if "wall_s" in out:
             out["ms_per_step"] = f"{1e3 * float(out['wall_s']) / max(1, steps):.6g}"
-    if "steps" not in out and "simulated_s" in out and dt:  # a run that died: its progress
+    died = re.findall(r"the run had completed fluid step (\d+)", text)
+    if "steps" not in out and died and dt:  # a run that died: its last complete step
+        out["steps"] = died[-1]
+        out["simulated_s"] = f"{int(died[-1]) * dt:.6g}"
+    if "steps" not in out and "simulated_s" in out and dt:  # else its last progress line
         out["steps"] = str(int(round(float(out["simulated_s"]) / dt)))
+    if "steps" in out and "ms_per_step" not in out and "wall_s" in out:
         out["ms_per_step"] = f"{1e3 * float(out['wall_s']) / max(1, int(out['steps'])):.6g}"
     out["status"] = "ok" if "finished; outputs in" in text else \
         "failed: " + text.strip().splitlines()[-1][:200]
