@@ -420,6 +420,75 @@ def machine():
     return machine_with_host("paren", "unknown CPU")
 
 
+def rerun_section(a, rows):
+    """The report's comparison of the stored runs with a re-run of the case files (--rerun):
+    post.py on the re-run's series (into a temporary folder), then every quantity of the
+    summary side by side, and the re-run's bed levels."""
+    import tempfile
+    with tempfile.TemporaryDirectory() as tmp:
+        cmd = [sys.executable, os.path.abspath(__file__), "--from-results", "--results", a.rerun,
+               "--docs", tmp, "--data", a.data, "--settle", str(a.settle), "--exclude",
+               a.exclude, "--no-rerun"]
+        subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+        with open(os.path.join(tmp, "settling_tube.csv")) as f:
+            other = {r["quantity"]: r["value"] for r in csv.DictReader(f)}
+        with open(os.path.join(tmp, "settling_tube_rz.csv")) as f:
+            levels = list(csv.DictReader(f))
+    prov = dg.read_kv(os.path.join(a.rerun, "provenance.txt"))
+    where = os.path.relpath(os.path.abspath(a.rerun), os.path.abspath(os.path.join(HERE, "..", "..")))
+    out = ["## Re-run of the case files\n",
+           "The nine case files of `cases/validation/settling_tube/` run again with `ibdem run` "
+           f"(`run_all.sh`; their series in `{where}/`; " + dg.provenance_line(prov) + ") and "
+           "measured by this script as the stored runs above. Every quantity of the summary "
+           "(settling_tube.csv; wall times and correlations left out):\n",
+           "| quantity | stored runs | re-run | relative difference |", "|---|---|---|---|"]
+    for row in rows:
+        name = row[0]
+        if name.startswith(("wall_s", "rz_n_correlation", "U_t_BL")) or not isinstance(row[1], float):
+            continue
+        mine = f"{row[1]:.6g}"
+        theirs = other.get(name, "")
+        try:
+            rel = abs(float(theirs) / float(mine) - 1.0) if float(mine) != 0 else 0.0
+            diff = "same (6 digits)" if theirs == mine else f"{rel:.1e}"
+        except ValueError:
+            diff = ""
+        out.append(f"| {name} | {mine} | {theirs or '–'} | {diff} |")
+    out.append("")
+    last = max((float(lv["t1"]) for lv in levels if lv["run"] == "fluidise"), default=None)
+    out.append("The re-run's bed levels (ε from the mean height, U_s in m/s): " + "; ".join(
+        f"{lv['run']} U = {lv['U']}: {float(lv['eps']):.4f}, {float(lv['U_s']):.4f}"
+        + ("" if lv["used_in_fit"] == "1" else " (not fitted)") for lv in levels)
+        + (f". Its `fluidise` run's last level ends at t = {last:.2f} s." if last else ".")
+        + "\n")
+    # how far the bed's trajectories part (mean grain height, stored runs against the re-run)
+    parts = []
+    for name in ("fluidise", "fluidise_low"):
+        s0 = load_case(os.path.join(a.results if a.from_results else a.runs, name))
+        s1 = load_case(os.path.join(a.rerun, name))
+        if not (s0 and s1):
+            continue
+        n = min(len(s0["series"]["t"]), len(s1["series"]["t"]))
+        t0 = s0["series"]["t"][:n]
+        dz = np.abs(s0["series"]["z_mean"][:n] - s1["series"]["z_mean"][:n])
+        hold = float(s0["options"]["hold"])
+        parts.append(f"`{name}` {1e3 * dz[t0 <= hold].max():.3f} mm within its first level "
+                     f"({hold:g} s), {1e3 * dz.max():.2f} mm over the run")
+        if name == "fluidise":
+            parts[-1] += (f" (the stored run ended at t = {float(t0[-1]):.2f} s: "
+                          f"{' '.join(s0['timing'].get('status', 'ok').split())[:100]}…; "
+                          f"the re-run at {float(s1['series']['t'][-1]):.2f} s: "
+                          f"{' '.join(s1['timing'].get('status', 'ok').split('; the run had')[0].split())})")
+    if parts:
+        out.append("The single grains and the pack come back to 6 digits: the case files state "
+                   "the former driver's set-up. The fluidised bed's fit moves by the relative "
+                   "differences above because the 49 grains' motion is chaotic: the mean grain "
+                   "height of the re-run parts from the stored one by " + "; ".join(parts)
+                   + f". Each level's average (after its first {a.settle:g} s) then carries a "
+                   "scatter of that order; the stored runs stay the ones reported above.\n")
+    return out
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--runs", default=os.path.join(HERE, "../../build-tube/tube_runs"))
@@ -432,6 +501,10 @@ def main():
                     help="seconds after each water-speed change left out of the bed averages")
     ap.add_argument("--exclude", default="",
                     help="water speeds left out of the RZ fit (comma list), e.g. a fixed bed")
+    ap.add_argument("--rerun", default=os.path.join(HERE, "results_ibdem"),
+                    help="stored series of a re-run of the case files, compared in the report "
+                         "(a folder like --results; none: no comparison)")
+    ap.add_argument("--no-rerun", action="store_true", help=argparse.SUPPRESS)
     a = ap.parse_args()
     ref = json.load(open(os.path.join(a.data, "reference.json")))
     paper = ref["paper"]
@@ -855,6 +928,8 @@ def main():
         rows.append((f"wall_s_{name}", float(t.get("wall_s", 0)), "s", "", "",
                      f"{t.get('steps')} steps, 1 thread"))
     md.append("")
+    if not a.no_rerun and os.path.isdir(a.rerun):
+        md += rerun_section(a, rows)
     with open(os.path.join(a.docs, "settling_tube.md"), "w") as f:
         f.write("\n".join(md) + "\n")
     with open(os.path.join(a.docs, "settling_tube.csv"), "w") as f:

@@ -92,8 +92,9 @@ def timing(run, dt=None):
         out["steps"] = str(int(round(float(out["simulated_s"]) / dt)))
     if "steps" in out and "ms_per_step" not in out and "wall_s" in out:
         out["ms_per_step"] = f"{1e3 * float(out['wall_s']) / max(1, int(out['steps'])):.6g}"
+    last = re.sub(r"^\[[^]]*\]\s*", "", text.strip().splitlines()[-1])  # without its time
     out["status"] = "ok" if "finished; outputs in" in text else \
-        "failed: " + text.strip().splitlines()[-1][:200]
+        "failed: " + last.split("; the last complete checkpoint")[0][:200]
     return out
 
 
