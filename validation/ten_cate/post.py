@@ -8,9 +8,9 @@ From the run folder: traces.csv (the sphere, every fluid step: position, velocit
 force and torque), series.csv (every fluid step: the pressure solve's iterations and residual,
 the largest divergence), case.toml (the set-up), log.txt (wall times, the stop condition),
 provenance.json (threads). The record is cut at the first step whose gap (z - d/2) falls below
---stop_gap d (default 0.1, the driver's stop): the driver stopped there, the case runs on until
-the sphere rests on the floor (stop.kinetic_energy_below), and the steps up to the cut are the
-same computation.
+--stop_gap d (default 0.1, the driver's stop). The cases stop there themselves (stop.quantity =
+"grain0.z", stop.below = 0.6 d, tested every fluid step), so the cut is their last row; it
+still cuts a run made with another stop (or none) at the same place.
 
 Usage: post.py RUN --name E4_N6 --docs docs/validation/ten_cate [--case E4]
                [--series-full PATH]   (also the uncut-thinning series, every step)
@@ -129,7 +129,7 @@ def main():
             break
     steps = len(rows) - 1
     log = read_run_log(os.path.join(a.run, "log.txt"))
-    stop = "gap" if cut else ("kinetic_energy" if log["stop_reason"] else "t_end")
+    stop = "gap" if cut else ("stop_condition" if log["stop_reason"] else "t_end")
     with open(os.path.join(a.run, "provenance.json")) as f:
         threads = int(json.load(f).get("threads", 1))
     timed = log["steps_timed"] or 0
@@ -163,7 +163,7 @@ def main():
         ("t_gap_1d", t_gap1), ("t_gap_0p5d", t_gap05), ("u_inf", u_inf),
         ("poisson_iterations_mean", iters_total / steps if steps else 0.0),
         ("poisson_iterations_max", iters_max),
-        # wall times of the whole run (log.txt), which goes on a little past the cut
+        # wall times of the whole run (log.txt; the cases stop at the cut)
         ("wall_s_total", log["wall_s"]), ("wall_s_loop", loop),
         ("wall_s_fractions", ms("ib_ms")),  # the run reports the IB (fractions + forcing) as one
         ("wall_s_forcing", 0.0), ("wall_s_fluid", ms("fluid_ms")), ("wall_s_dem", ms("dem_ms")),

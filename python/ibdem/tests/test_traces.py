@@ -56,6 +56,21 @@ class TracesTest(unittest.TestCase):
             self.assertIn("kinetic energy", log["stop_reason"])
             self.assertTrue(log["finished"])
 
+    def test_read_run_log_threshold_stop(self):
+        # the ten Cate cases' gap stop (stop.quantity = "grain0.z", stop.below)
+        with tempfile.TemporaryDirectory() as d:
+            p = os.path.join(d, "log.txt")
+            with open(p, "w") as f:
+                f.write(LOG.replace(
+                    "the grains' kinetic energy, 4.3e-13 J, is below 1e-08 J "
+                    "(stop.kinetic_energy_below)",
+                    "grain0.z = 0.008976536694642769 is below 0.009 (stop.below)"))
+            log = read_run_log(p)
+            self.assertEqual(log["stop_time"], 1.421)
+            self.assertEqual(log["stop_reason"],
+                             "grain0.z = 0.008976536694642769 is below 0.009 (stop.below)")
+            self.assertTrue(log["finished"])
+
     def test_window_mean(self):
         t = [0.0, 1.0, 2.0, 4.0]
         y = [9.0, 1.0, 2.0, 5.0]
