@@ -8,14 +8,43 @@
 
 namespace ibdem::app {
 
-fluid::FluidConfig fluid_config(const io::Case& c, double inlet_area) {
+fluid::FluidConfig fluid_config(const io::Case& c, const RunDomain& d) {
   // The fluid's own settings as the case read them, and what other tables set.
   fluid::FluidConfig f = c.fluid;
   f.dt = c.time.fluid_step;
   f.inlet = {};
   f.inlet.value = c.inlet.velocity;
   for (const auto& p : c.inlet.schedule) f.inlet.points.emplace_back(p.time, p.velocity);
-  f.inlet_area = inlet_area;
+  f.inlet_area = d.fluid_grid.inlet_area;
+  if (c.inlet.profile == io::InletConfig::Profile::parabolic) {
+    if (d.pipe) {
+      // Poiseuille at the inlet: r from the inlet's axis (the solver samples face centres on
+      // the inlet plane).
+      const geometry::Plane in = d.pipe->inlet();
+      const double r2 = 0.25 * c.pipe.diameter * c.pipe.diameter;
+      f.inlet_profile = [in, r2](const Vec3& x) {
+        const Vec3 q = x - in.point;
+        const Vec3 radial = q - dot(q, in.normal) * in.normal;
+        return std::max(0.0, 2.0 * (1.0 - norm2(radial) / r2));
+      };
+    } else {
+      // A box: plane Poiseuille across each transverse axis bounded by walls.
+      std::array<bool, 3> walled{};
+      for (int a = 0; a < 3; ++a)
+        walled[a] = c.domain.faces[a][0] == grid::BoxFaceKind::kWall &&
+                    c.domain.faces[a][1] == grid::BoxFaceKind::kWall;
+      const Vec3 lo = d.lower, hi = d.upper;
+      f.inlet_profile = [walled, lo, hi](const Vec3& x) {
+        double w = 1.0;
+        for (int a = 0; a < 3; ++a) {
+          if (!walled[a]) continue;
+          const double s = (x[a] - lo[a]) / (hi[a] - lo[a]);
+          w *= std::max(0.0, 6.0 * s * (1.0 - s));
+        }
+        return w;
+      };
+    }
+  }
   return f;  // no body force: the fluid carries no gravity (DESIGN §1)
 }
 

@@ -9,14 +9,16 @@
 #include <filesystem>
 #include <vector>
 
+#include "app/run_domain.hpp"
 #include "core/vec3.hpp"
 #include "fluid/fluid_solver.hpp"
 #include "io/config/case.hpp"
 
 namespace ibdem::app {
 
-/// The fluid solver's set-up for a case: [fluid], [inlet], [time] keys and the pipe's inlet area.
-fluid::FluidConfig fluid_config(const io::Case& c, double inlet_area);
+/// The fluid solver's set-up for a case: [fluid], [inlet], [time] keys, and from the domain the
+/// pipe's inlet area and the inflow's shape (inlet.profile).
+fluid::FluidConfig fluid_config(const io::Case& c, const RunDomain& d);
 
 /// Cell-centred fields on an image of cells (i fastest, then j, then k).
 struct CellFields {

@@ -29,6 +29,7 @@ void for_each_particle_array(dem::Particles& p, F&& f) {
   f("p.x_ref", p.x_ref);
   f("p.wall_hint", p.wall_hint);
   f("p.wall_xi", p.wall_xi);
+  f("p.wall_roll", p.wall_roll);  // rolling springs (epsd2; empty otherwise): absent from older
 }
 
 }  // namespace
@@ -45,6 +46,7 @@ void write_run_state(io::ArchiveWriter& ar, const RunCounters& n, const RunParts
   ar.write_value("dem.wall_slots", static_cast<std::int32_t>(s.particles.wall_slots));
   for_each_particle_array(s.particles, [&](const char* name, auto& v) { ar.write(name, v); });
   ar.write("dem.pairs", s.pairs);
+  ar.write("dem.roll_pairs", s.roll_pairs);
   if (p.inserter) ar.write_value("insertion.state", p.inserter->state());
   if (p.wear) {
     const dem::WallWear::State w = p.wear->state();
@@ -88,9 +90,12 @@ void read_grains(const io::ArchiveReader& ar, dem::DemSystem& dem, dem::Inserter
     using T = typename std::decay_t<decltype(v)>::value_type;
     // An older checkpoint has no p.motion: left empty, set_state makes every grain free.
     if (std::string_view(name) == "p.motion" && !ar.has(name)) return;
+    // Nor p.wall_roll (rolling springs): left empty, set_state starts them at zero.
+    if (std::string_view(name) == "p.wall_roll" && !ar.has(name)) return;
     v = ar.read<T>(name);
   });
   s.pairs = ar.read<dem::PairHistory>("dem.pairs");
+  if (ar.has("dem.roll_pairs")) s.roll_pairs = ar.read<dem::PairHistory>("dem.roll_pairs");
   dem.set_state(s);
   if (inserter) inserter->set_state(ar.read_value<dem::InserterState>("insertion.state"));
 }

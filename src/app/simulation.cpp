@@ -51,7 +51,7 @@ Simulation::Simulation(const io::Case& c, fs::path out, Log& log)
     // The fluid over the domain ("fluid": alone, [insertion] ignored; "resolved": with the
     // grains).
     fluid_ = std::make_unique<fluid::FluidSolver>(domain_.fluid_grid.grid, domain_.level_set(),
-                                                  fluid_config(c, domain_.fluid_grid.inlet_area));
+                                                  fluid_config(c, domain_));
     averages_ = std::make_unique<FluidAverages>(*fluid_);
     steps_per_fluid_output_ = io::steps_per_interval(c, c.output.fluid_every, "output.fluid_every");
     average_first_step_ = io::average_first_step(c);

@@ -23,6 +23,13 @@ struct CouplingOptions {
   /// the product's (kDefaultForcingTime, the paper's step), so that tests, drivers and the
   /// program all run the forcing users run unless they ask for the plain form.
   double forcing_time = kDefaultForcingTime;
+  /// Hand the DEM the hydrodynamic torque. Off: every sphere gets zero torque (the force is
+  /// unchanged, bit for bit), as cfdemSolverIB does: ShirgaonkarIB::setForce
+  /// (CFDEMcoupling-PUBLIC src/lagrangian/cfdemParticle/subModels/forceModel/ShirgaonkarIB/
+  /// ShirgaonkarIB.C, read, not copied) passes the summed drag and `vector::zero` as the torque
+  /// to partToArray; the issue's `useTorque` switch, where a version has it, is off unless set,
+  /// and the paper's tutorials do not set it. Issue 16, switch (b1).
+  bool use_torque = true;
   SolidFractionOptions fractions;
 };
 

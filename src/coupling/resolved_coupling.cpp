@@ -277,6 +277,11 @@ std::span<const ForceTorque> ResolvedCoupling::step(std::span<const Body> bodies
       forces_[b].torque += (moment_new_[b] - moment_old_[b]) * (rho / dt);
     }
   }
+  // use_torque off (CFDEM's ShirgaonkarIB without useTorque): the torque is computed as always,
+  // so that the force's operations are the same, then dropped.
+  if (!options_.use_torque) {
+    for (ForceTorque& ft : forces_) ft.torque = Vec3{};
+  }
   forcing_time += hook_time + seconds_since(t3);
   timings_.forcing = forcing_time;
   timings_.fluid = step_time - hook_time;

@@ -8,6 +8,7 @@
 
 #include "core/vec3.hpp"
 #include "dem/contact/hertz_mindlin.hpp"
+#include "dem/contact/rolling_friction.hpp"
 
 namespace ibdem::dem {
 
@@ -23,6 +24,10 @@ struct ContactConfig {
   TangentialCap tangential_cap = TangentialCap::liggghts;
   bool limit_force = false;       // clip Fn >= 0 (LIGGGHTS limitForce)
   double max_impact_speed = 1.0;  // m/s: the fastest impact the DEM step must resolve (check)
+  /// Rolling resistance (dem/contact/rolling_friction.hpp), grain-grain and grain-wall (pipe and
+  /// planes): coefficient mu_r (0 = off, the paper's and the default) and the model.
+  double rolling_friction = 0.0;
+  RollingModel rolling_model = RollingModel::cdt;
 };
 
 /// [dem]: engine settings.

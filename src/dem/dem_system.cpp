@@ -57,6 +57,10 @@ DemSystem::DemSystem(const ParticleConfig& particle, const Material& wall,
       throw InputError("friction", std::to_string(m->friction), "must be >= 0");
     }
   }
+  if (!(contact_.rolling_friction >= 0.0 && std::isfinite(contact_.rolling_friction))) {
+    throw InputError("contact.rolling_friction", std::to_string(contact_.rolling_friction),
+                     "must be finite and >= 0");
+  }
   for (auto& pl : planes_) {
     const double len = norm(pl.normal);
     if (!(len > 0.0)) throw InputError("plane.normal", "0", "must be non-zero");
@@ -75,6 +79,7 @@ DemSystem::DemSystem(const ParticleConfig& particle, const Material& wall,
       combine(particle_.material, wall_material_, contact_.tangential_cap, contact_.limit_force);
   p_.wall_slots = (pipe_ ? 1 : 0) + static_cast<int>(planes_.size());
   scratch_.wall_slots = p_.wall_slots;
+  epsd2_ = contact_.rolling_friction > 0.0 && contact_.rolling_model == RollingModel::epsd2;
 }
 
 DemSystem::~DemSystem() = default;
@@ -91,6 +96,7 @@ std::uint64_t DemSystem::add_grain(const GrainInit& g) {
   const bool fixed = g.motion == Motion::fixed;
   p_.push_back(id, r, m, 0.4 * m * r * r, g.x, fixed ? Vec3{} : g.v, fixed ? Vec3{} : g.omega,
                g.insertion_time, g.quadrant, g.motion);
+  if (epsd2_) p_.wall_roll.resize(p_.size() * static_cast<std::size_t>(p_.wall_slots));
   // Body force (gravity and buoyancy), so that the first half-kick is right (no contacts: the
   // caller places grains without overlap).
   const double volume = (4.0 / 3.0) * kPi * r * r * r;
@@ -123,6 +129,17 @@ void DemSystem::detach_history() {
         pending_.push_back({a, b, pair_xi_[p]});
       } else {
         pending_.push_back({b, a, -pair_xi_[p]});
+      }
+    }
+  }
+  if (epsd2_) {  // the rolling springs likewise (the torque flips sign with the roles)
+    pending_roll_.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::uint32_t p = nl.start[i]; p < nl.start[i + 1]; ++p) {
+        if (!nonzero(pair_roll_[p])) continue;
+        const std::uint64_t a = p_.id[i], b = p_.id[nl.nbr[p]];
+        pending_roll_.push_back(a < b ? PairHistory{a, b, pair_roll_[p]}
+                                      : PairHistory{b, a, -pair_roll_[p]});
       }
     }
   }
@@ -179,21 +196,29 @@ void DemSystem::build_from_reference() {
     if (it == id_index_.end() || it->first != id) return -1;
     return it->second;
   };
-  for (const PairHistory& h : pending_) {
-    const std::ptrdiff_t ia = find(h.id_a), ib = find(h.id_b);
-    if (ia < 0 || ib < 0) continue;
-    const auto i = static_cast<std::uint32_t>(std::min(ia, ib));
-    const auto j = static_cast<std::uint32_t>(std::max(ia, ib));
-    const Vec3 xi = ia < ib ? h.xi : -h.xi;
-    for (std::uint32_t p = nl.start[i]; p < nl.start[i + 1]; ++p) {
-      if (nl.nbr[p] == j) {
-        pair_xi_[p] = xi;
-        pair_touch_[p] = 1;  // so that the spring is reset if the contact has opened
-        break;
+  auto attach = [&](const std::vector<PairHistory>& pending, std::vector<Vec3>& into) {
+    for (const PairHistory& h : pending) {
+      const std::ptrdiff_t ia = find(h.id_a), ib = find(h.id_b);
+      if (ia < 0 || ib < 0) continue;
+      const auto i = static_cast<std::uint32_t>(std::min(ia, ib));
+      const auto j = static_cast<std::uint32_t>(std::max(ia, ib));
+      const Vec3 xi = ia < ib ? h.xi : -h.xi;
+      for (std::uint32_t p = nl.start[i]; p < nl.start[i + 1]; ++p) {
+        if (nl.nbr[p] == j) {
+          into[p] = xi;
+          pair_touch_[p] = 1;  // so that the spring is reset if the contact has opened
+          break;
+        }
       }
     }
-  }
+  };
+  attach(pending_, pair_xi_);
   pending_.clear();
+  if (epsd2_) {
+    pair_roll_.assign(n_pairs, Vec3{});
+    attach(pending_roll_, pair_roll_);
+  }
+  pending_roll_.clear();
 
   // Grains that may touch a wall before the next build: the distance to a wall is 1-Lipschitz
   // in x and no grain moves more than skin/2 between builds; skin is the margin used.
@@ -221,6 +246,7 @@ void DemSystem::build_from_reference() {
     }
     for (std::size_t s = 0; s < ws; ++s) {
       if (!near_wall_[i * ws + s]) p_.wall_xi[i * ws + s] = Vec3{};
+      if (epsd2_ && !near_wall_[i * ws + s]) p_.wall_roll[i * ws + s] = Vec3{};
     }
   }
   list_valid_ = true;
@@ -268,6 +294,7 @@ struct DemSystem::ForceArrays {
   const unsigned char* slab_far;
   // per listed pair
   Vec3* pxi;
+  Vec3* proll;  // rolling springs (epsd2), else nullptr
   PairRecord* rec;
   unsigned char* touch;
   // per grain
@@ -286,6 +313,7 @@ struct DemSystem::ForceArrays {
   const unsigned char* near;  // per grain and wall slot (near_wall_)
   std::size_t ws;             // wall slots per grain
   PairCoefficients pc;        // grain-grain coefficients
+  double rmu;                 // rolling friction coefficient (0: off; rolling_friction.hpp)
   double dt, half, rho_f;
   Vec3 g;
 };
@@ -306,6 +334,7 @@ __attribute__((always_inline)) inline void DemSystem::pair_force(const ForceArra
       a.touch[q] = 0;
       a.pxi[q] = Vec3{};
       a.rec[q] = PairRecord{};
+      if (a.proll) a.proll[q] = Vec3{};
     }
     return;
   }
@@ -330,6 +359,16 @@ __attribute__((always_inline)) inline void DemSystem::pair_force(const ForceArra
   t -= ci * c;
   a.force[j] -= cf.force;
   a.torque[j] -= cj * c;
+  if (a.rmu > 0.0) {  // rolling resistance, lever R*; off: the operations above alone
+    const Vec3 wr = a.w[i] - a.w[j];
+    const Vec3 mr =
+        a.proll ? epsd2_rolling_torque(a.rmu, hertz_tangential_stiffness(a.pc.g_star, r_star, delta),
+                                       cf.fn, r_star, nrm, wr, a.dt, a.proll[q])
+                : cdt_rolling_torque(a.rmu, hertz_elastic_force(a.pc.e_star, r_star, delta),
+                                     r_star, nrm, wr);
+    t += mr;
+    a.torque[j] -= mr;
+  }
 }
 
 // Pair forces of slab k (the near pairs of its grains, half list, list order) added to both
@@ -390,12 +429,15 @@ __attribute__((noinline)) void DemSystem::wall_forces(const ForceArrays& a, std:
   const double ri = a.rad[i];
   const Vec3 xi = a.x[i], vi = a.v[i], wi = a.w[i];
   const double mi = a.mass[i];
+  const double rmu = a.rmu;
   // One wall contact: n from the wall to the grain, overlap delta, slot s.
   auto wall_contact = [&](std::size_t s, const Vec3& nrm, double delta) {
     const std::size_t slot = i * ws + s;
     if (delta <= 0.0) {
-      if (wall_delta_[slot] != 0.0 || nonzero(p.wall_xi[slot])) {
+      if (wall_delta_[slot] != 0.0 || nonzero(p.wall_xi[slot]) ||
+          (epsd2_ && nonzero(p.wall_roll[slot]))) {
         p.wall_xi[slot] = Vec3{};
+        if (epsd2_) p.wall_roll[slot] = Vec3{};
         wall_f_[slot] = Vec3{};
         wall_ft_[slot] = Vec3{};
         wall_delta_[slot] = 0.0;
@@ -407,6 +449,11 @@ __attribute__((noinline)) void DemSystem::wall_forces(const ForceArrays& a, std:
     const ContactForce cf = hertz_mindlin(wc, nrm, delta, vrel, ri, mi, dt, p.wall_xi[slot]);
     f += cf.force;
     t -= ci * cross(nrm, cf.ft);
+    if (rmu > 0.0) {  // rolling resistance; LIGGGHTS' wall levers: cdt r - delta/2, epsd2 r
+      t += epsd2_ ? epsd2_rolling_torque(rmu, hertz_tangential_stiffness(wc.g_star, ri, delta),
+                                         cf.fn, ri, nrm, wi, dt, p.wall_roll[slot])
+                  : cdt_rolling_torque(rmu, hertz_elastic_force(wc.e_star, ri, delta), ci, nrm, wi);
+    }
     wall_f_[slot] = cf.force;
     wall_ft_[slot] = cf.ft;
     wall_n_[slot] = nrm;
@@ -472,6 +519,7 @@ void DemSystem::compute_forces(double dt) {
                       nl.slab_start.data(),
                       nl.slab_has_far.data(),
                       pair_xi_.data(),
+                      epsd2_ ? pair_roll_.data() : nullptr,
                       pair_rec_.data(),
                       pair_touch_.data(),
                       p.force.data(),
@@ -489,6 +537,7 @@ void DemSystem::compute_forces(double dt) {
                       near_wall_.data(),
                       static_cast<std::size_t>(p.wall_slots),
                       pair_coef_,
+                      contact_.rolling_friction,
                       dt,
                       0.5 * dt,
                       engine_.fluid_density,
@@ -690,6 +739,19 @@ DemState DemSystem::state() const {
   } else {
     s.pairs = pending_;
   }
+  if (epsd2_ && list_valid_) {
+    const NeighborList& nl = *list_;
+    for (std::size_t i = 0; i < nl.grain_count(); ++i) {
+      for (std::uint32_t q = nl.start[i]; q < nl.start[i + 1]; ++q) {
+        if (!nonzero(pair_roll_[q])) continue;
+        const std::uint64_t a = p_.id[i], b = p_.id[nl.nbr[q]];
+        s.roll_pairs.push_back(a < b ? PairHistory{a, b, pair_roll_[q]}
+                                     : PairHistory{b, a, -pair_roll_[q]});
+      }
+    }
+  } else if (epsd2_) {
+    s.roll_pairs = pending_roll_;
+  }
   return s;
 }
 
@@ -716,6 +778,20 @@ void DemSystem::set_state(const DemState& s) {
   // A state written before Particles::motion existed: every grain free.
   if (p_.motion.empty()) p_.motion.assign(n, static_cast<std::uint8_t>(Motion::free));
   pending_ = s.pairs;
+  // Rolling springs (epsd2): a state without them (an older checkpoint, or a run without
+  // epsd2) starts them at zero; a run without epsd2 drops them.
+  const std::size_t n_slots = n * static_cast<std::size_t>(p_.wall_slots);
+  if (epsd2_) {
+    if (p_.wall_roll.empty()) p_.wall_roll.assign(n_slots, Vec3{});
+    if (p_.wall_roll.size() != n_slots) {
+      throw Error("DemSystem::set_state: " + std::to_string(p_.wall_roll.size()) +
+                  " wall rolling springs for " + std::to_string(n_slots) + " wall slots");
+    }
+    pending_roll_ = s.roll_pairs;
+  } else {
+    p_.wall_roll.clear();
+    pending_roll_.clear();
+  }
   list_valid_ = false;
   ++layout_version_;
   wall_f_.assign(p_.size() * static_cast<std::size_t>(p_.wall_slots), Vec3{});

@@ -26,6 +26,11 @@
 // across segment joints and the stored spring is projected onto the new tangent plane each step
 // (inside the kernel), so the history survives the joint. Plane k: n = plane normal (pointing to
 // the side where grains live), overlap r - (x - p).n. A spring is reset when its contact opens.
+// Rolling resistance (ContactConfig::rolling_friction > 0; dem/contact/rolling_friction.hpp):
+// LIGGGHTS' cdt torque (lever R* for pairs, r - overlap/2 for walls) or epsd2 spring torque
+// (lever R* for pairs, r for walls; a history per pair and wall slot, carried over by id pair
+// like the tangential spring, reset when the contact opens, kept in the state) on every pair and
+// wall contact; off, the kernels do exactly the operations they did without it.
 // Walls are queried only for grains flagged near them at the last build (distance to the wall
 // below r + skin: a distance is 1-Lipschitz and no grain moves more than skin/2 between builds);
 // the pipe query starts from the grain's last segment (PipePath::query(x, hint)).
@@ -126,6 +131,9 @@ struct DemState {
   std::uint64_t next_id = 0;       // id of the next grain created
   Particles particles;             // all per-grain arrays, wall springs and x_ref included
   std::vector<PairHistory> pairs;  // non-zero pair springs
+  // Non-zero rolling-spring torques of the pairs (rolling model epsd2; xi holds the torque, N m,
+  // the one subtracted from id_a). Empty in checkpoints written before it existed.
+  std::vector<PairHistory> roll_pairs;
   bool neighbours_valid = false;   // true: the list is rebuilt from particles.x_ref at restore
 };
 
@@ -233,6 +241,9 @@ class DemSystem {
   std::unique_ptr<NeighborList> list_;
   bool list_valid_ = false;
   std::vector<Vec3> pair_xi_;  // tangential spring (history) of each listed pair
+  bool epsd2_ = false;         // rolling model epsd2 on: the rolling springs below are kept
+  std::vector<Vec3> pair_roll_;            // rolling-spring torque of each listed pair (epsd2)
+  std::vector<PairHistory> pending_roll_;  // rolling springs keyed by id while the list is invalid
   struct PairRecord {
     Vec3 ft;          // tangential force on i of the last evaluation
     double fn = 0.0;  // signed normal force of the last evaluation

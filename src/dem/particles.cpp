@@ -62,11 +62,15 @@ void Particles::compact(const std::vector<unsigned char>& keep) {
       Particles& self = *this;
       for_each_array(self, self, [&](auto& arr, auto&) { arr[m] = arr[i]; });
       for (std::size_t k = 0; k < ws; ++k) wall_xi[m * ws + k] = wall_xi[i * ws + k];
+      if (!wall_roll.empty()) {
+        for (std::size_t k = 0; k < ws; ++k) wall_roll[m * ws + k] = wall_roll[i * ws + k];
+      }
     }
     ++m;
   }
   for_each_array(*this, *this, [&](auto& arr, auto&) { arr.resize(m); });
   wall_xi.resize(m * ws);
+  if (!wall_roll.empty()) wall_roll.resize(m * ws);
 }
 
 void Particles::permute(const std::vector<std::size_t>& order, Particles& scratch) {
@@ -82,6 +86,14 @@ void Particles::permute(const std::vector<std::size_t>& order, Particles& scratc
     for (std::size_t w = 0; w < ws; ++w) scratch.wall_xi[k * ws + w] = wall_xi[order[k] * ws + w];
   }
   wall_xi.swap(scratch.wall_xi);
+  if (!wall_roll.empty()) {
+    scratch.wall_roll.resize(n * ws);
+    for (std::size_t k = 0; k < n; ++k) {
+      for (std::size_t w = 0; w < ws; ++w)
+        scratch.wall_roll[k * ws + w] = wall_roll[order[k] * ws + w];
+    }
+    wall_roll.swap(scratch.wall_roll);
+  }
 }
 
 void Particles::reserve(std::size_t n) {
@@ -92,6 +104,7 @@ void Particles::reserve(std::size_t n) {
 void Particles::clear() {
   for_each_array(*this, *this, [&](auto& arr, auto&) { arr.clear(); });
   wall_xi.clear();
+  wall_roll.clear();
 }
 
 }  // namespace ibdem::dem

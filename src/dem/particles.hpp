@@ -45,6 +45,9 @@ struct Particles {
   std::vector<Vec3> x_ref;     // position at the last neighbour build, m
   std::vector<int> wall_hint;  // nearest pipe segment of the last query (PipePath hint)
   std::vector<Vec3> wall_xi;   // tangential spring per (grain, wall slot): [i * wall_slots + k]
+  // Rolling-spring torque per (grain, wall slot), same layout as wall_xi, N m (rolling model
+  // epsd2 only: empty otherwise; DemSystem sizes it; push_back leaves it to DemSystem).
+  std::vector<Vec3> wall_roll;
 
   std::size_t size() const { return id.size(); }
   bool empty() const { return id.empty(); }

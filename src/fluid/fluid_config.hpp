@@ -1,6 +1,7 @@
 #pragma once
 // FluidConfig: parameters of the single-phase fluid solver (one struct per case-file section,
 // SI units, defaults from the paper where it gives them: water, fixed step 1e-3 s).
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -55,6 +56,10 @@ struct FluidConfig {
   double diffusion_number = 0.08;  // nu dt / h^2 bound for kCflAdaptive (AB2 diffusion: < 1/12)
 
   InletSchedule inlet;  // speed normal to every inflow box face, into the box, m/s
+  /// The inflow's shape over the inflow faces, a dimensionless weight of the speed at a face
+  /// centre (e.g. 2 (1 - r^2/R^2) for a pipe's Poiseuille profile); empty: uniform. A shaped
+  /// inflow is normalised so that its flux is the uniform one's (inlet_area, or the faces' area).
+  std::function<double(const Vec3&)> inlet_profile;
   /// > 0: the inflow face speed is scaled so that the volume flux equals speed * inlet_area
   /// (e.g. pi D^2 / 4 for a pipe: the staircase of inlet faces then carries the exact flux), m2.
   double inlet_area = 0.0;

@@ -107,16 +107,33 @@ FluidSolver::FluidSolver(const grid::Grid& grid, const grid::LevelSet& phi,
       wall_[c].push_back(wf);
     }
   }
-  if (config_.inlet_area > 0) {
+  // A shaped inflow: the weight of each inflow face, from its centre.
+  if (config_.inlet_profile) {
+    for (int c = 0; c < 3; ++c)
+      for (std::ptrdiff_t idx : mask_.inflow_faces(c)) {
+        const grid::Index3 q = L.unindex(idx);
+        inflow_shape_[c].push_back(config_.inlet_profile(grid_.face_center(c, q.i, q.j, q.k)));
+      }
+  }
+  // The flux scale: the exact inlet area over the inflow faces' (open, weighted) area; a shaped
+  // inflow without an inlet area keeps the uniform one's flux (weights of mean 1).
+  {
     std::size_t n_in = 0;
-    double open_area = 0.0;  // cut cells: the inflow faces' apertures
+    double open_area = 0.0, weighted = 0.0;  // cut cells: the inflow faces' apertures
     for (int c = 0; c < 3; ++c) {
-      n_in += mask_.inflow_faces(c).size();
-      if (mask_.cut_cell())
-        for (std::ptrdiff_t idx : mask_.inflow_faces(c)) open_area += mask_.aperture_data(c)[idx];
+      const auto& faces = mask_.inflow_faces(c);
+      n_in += faces.size();
+      for (std::size_t k = 0; k < faces.size(); ++k) {
+        const double a = mask_.cut_cell() ? mask_.aperture_data(c)[faces[k]] : 1.0;
+        open_area += a;
+        weighted += a * (config_.inlet_profile ? inflow_shape_[c][k] : 1.0);
+      }
     }
-    if (!mask_.cut_cell()) open_area = static_cast<double>(n_in);
-    if (n_in > 0 && open_area > 0) inflow_scale_ = config_.inlet_area / (open_area * h * h);
+    if (config_.inlet_area > 0) {
+      if (n_in > 0 && weighted > 0) inflow_scale_ = config_.inlet_area / (weighted * h * h);
+    } else if (config_.inlet_profile && weighted > 0) {
+      inflow_scale_ = open_area / weighted;
+    }
   }
   apply_inflow(0.0);
   fill_ghosts();
@@ -130,12 +147,17 @@ void FluidSolver::fill_ghosts() {
 void FluidSolver::apply_inflow(double t) {
   const double speed = config_.inlet.at(t) * inflow_scale_;
   const grid::Layout& L = grid_.layout();
-  for (int c = 0; c < 3; ++c)
-    for (std::ptrdiff_t idx : mask_.inflow_faces(c)) {
+  for (int c = 0; c < 3; ++c) {
+    const auto& faces = mask_.inflow_faces(c);
+    const bool shaped = !inflow_shape_[c].empty();
+    for (std::size_t k = 0; k < faces.size(); ++k) {
       // into the box: +speed on a low face, -speed on a high face
+      const std::ptrdiff_t idx = faces[k];
       const grid::Index3 q = L.unindex(idx);
-      u_[c][idx] = q[c] == 0 ? speed : -speed;
+      const double s = shaped ? speed * inflow_shape_[c][k] : speed;
+      u_[c][idx] = q[c] == 0 ? s : -s;
     }
+  }
 }
 
 double FluidSolver::stable_step() const {

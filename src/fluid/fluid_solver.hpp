@@ -157,6 +157,7 @@ class FluidSolver {
   std::array<std::vector<WallFace>, 3> wall_;
   std::function<void(FluidSolver&, double)> hook_;
   double inflow_scale_ = 1.0;
+  std::array<std::vector<double>, 3> inflow_shape_;  // per inflow face (config.inlet_profile)
   double time_ = 0.0, dt_old_ = 0.0;
   long steps_ = 0;
   bool have_old_ = false;

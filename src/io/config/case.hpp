@@ -33,6 +33,11 @@ struct SchedulePoint {
 struct InletConfig {
   double velocity = 0.06;               // m/s, used when the schedule is empty
   std::vector<SchedulePoint> schedule;  // times increasing; held constant outside its range
+  /// The inflow's shape: `uniform`, or `parabolic`: the pipe's Poiseuille profile 2 (1 - r^2/R^2)
+  /// at its inlet, or over a box's inflow face the product of 6 s (1 - s) across each of its
+  /// wall-bounded transverse axes (s in [0, 1] across the face; plane Poiseuille between the
+  /// walls, uniform along periodic axes); either with the uniform inflow's flux.
+  enum class Profile { uniform, parabolic } profile = Profile::uniform;
   /// Inlet velocity at time t (m/s).
   double velocity_at(double t) const;
   /// Largest inlet velocity over the run (m/s).

@@ -783,6 +783,14 @@ std::vector<SchemaEntry> build_schema() {
       [](auto& c) -> auto& { return c.inlet.schedule; }));
   s.back().default_doc = "unset: constant velocity";
   s.back().excludes = "inlet.velocity";
+  s.push_back(choice<InletConfig::Profile>(
+      "inlet.profile",
+      "the inflow's shape: \"uniform\", or \"parabolic\": the pipe's Poiseuille profile "
+      "2 U (1 - r^2/R^2), or on a box's inflow face 6 s (1 - s) across each wall-bounded "
+      "transverse axis (uniform along periodic ones); the flux is the uniform one's",
+      [](auto& c) -> auto& { return c.inlet.profile; },
+      {{"uniform", InletConfig::Profile::uniform},
+       {"parabolic", InletConfig::Profile::parabolic}}));
   // [coupling]
   s.push_back(choice<CouplingMode>(
       "coupling.mode",
@@ -813,6 +821,11 @@ std::vector<SchemaEntry> build_schema() {
       "not depend on the fluid step; the default is the paper's step, at which the plain "
       "volume-fraction forcing (0, whose effective grain grows as the step falls) was validated",
       [](auto& c) -> auto& { return c.coupling.forcing_time; }));
+  s.push_back(field(
+      "coupling.use_torque", "-",
+      "hand the grains the hydrodynamic torque; false: zero torque, the force unchanged, as "
+      "cfdemSolverIB's ShirgaonkarIB model (no torque unless useTorque is set; issue 16 b1)",
+      [](auto& c) -> auto& { return c.coupling.use_torque; }));
   // [particles]
   s.push_back(field(
       "particles.diameter", "m", "grain diameter d",
@@ -862,6 +875,18 @@ std::vector<SchemaEntry> build_schema() {
       "contact.max_impact_speed", "m/s",
       "fastest impact the DEM step must resolve (step <= t_Hertz / 5 at it)",
       [](auto& c) -> auto& { return c.contact.max_impact_speed; }));
+  s.push_back(field(
+      "contact.rolling_friction", "-",
+      "coefficient of rolling friction mu_r of every grain-grain and grain-wall contact "
+      "(0: none, the paper's); a sphere on an incline rolls above tan(theta) = mu_r",
+      [](auto& c) -> auto& { return c.contact.rolling_friction; }));
+  s.push_back(choice<dem::RollingModel>(
+      "contact.rolling_model",
+      "rolling resistance model (docs/theory/dem.md): \"cdt\", LIGGGHTS' constant directional "
+      "torque mu_r k_n delta_n R* against the relative spin; \"epsd2\", LIGGGHTS' elastic-plastic "
+      "spring torque (stiffness k_t R*^2, capped at mu_r |F_n| R*, a history per contact)",
+      [](auto& c) -> auto& { return c.contact.rolling_model; },
+      {{"cdt", dem::RollingModel::cdt}, {"epsd2", dem::RollingModel::epsd2}}));
   // [dem]
   s.push_back(field(
       "dem.skin", "m", "Verlet-list skin", [](auto& c) -> auto& { return c.dem.skin; }));

@@ -261,6 +261,9 @@ void validate(const Case& c) {
   if (!(c.coupling.forcing_time >= 0.0 && c.coupling.forcing_time < 1.0))
     throw InputError("coupling.forcing_time", num(c.coupling.forcing_time),
                      "must be in [0, 1) s (0: the plain volume-fraction forcing)");
+  if (!c.coupling.use_torque && c.coupling.mode != CouplingMode::resolved)
+    throw InputError("coupling.use_torque", "false",
+                     "only the resolved coupling hands grains a torque (coupling.mode)");
   if (!(c.fluid.cfl > 0.0 && c.fluid.cfl <= fluid::kMaxCourant))
     throw InputError("fluid.cfl", num(c.fluid.cfl),
                      "must be in (0, 0.5]: 0.5 bounds the AB2 skew-symmetric advection");
@@ -277,6 +280,9 @@ void validate(const Case& c) {
 
   // [contact], [dem]
   positive("contact.max_impact_speed", c.contact.max_impact_speed);
+  if (!(c.contact.rolling_friction >= 0.0 && c.contact.rolling_friction < 1.0))
+    throw InputError("contact.rolling_friction", num(c.contact.rolling_friction),
+                     "must be in [0, 1): a sphere rolls above tan(theta) = mu_r");
   positive("dem.skin", c.dem.skin);
   if (!finite(c.dem.gravity)) throw InputError("dem.gravity", vec(c.dem.gravity), "must be finite");
 

@@ -253,3 +253,46 @@ TEST(CaseLanguageRun, KineticEnergyStopEndsTheRunAtAnOutputInstant) {
 
 }  // namespace
 }  // namespace ibdem::app
+
+namespace ibdem::app {
+namespace {
+
+// A parabolic inflow on a box face: walls across y, periodic across z. Oracle: the inflow's
+// flux is the uniform one's, U times the face area (to round-off: the weights are normalised to
+// mean 1), and the face speeds follow 6 s (1 - s) U across y (normalised by the discrete mean),
+// uniform along z.
+TEST(CaseLanguageRun, ParabolicInflowOnABoxFaceKeepsTheFluxAndItsShape) {
+  io::test::TempDir dir;
+  io::Case c = box_case();
+  c.coupling.mode = io::CouplingMode::fluid;
+  c.domain.upper = {0.02, 0.01, 0.01};
+  c.grid.cell_size = 0.001;
+  c.domain.faces[0] = {grid::BoxFaceKind::kInflow, grid::BoxFaceKind::kOutflow};
+  c.domain.faces[2] = {grid::BoxFaceKind::kPeriodic, grid::BoxFaceKind::kPeriodic};
+  c.inlet.velocity = 0.01;
+  c.inlet.profile = io::InletConfig::Profile::parabolic;
+  c.time.end = 0.002;
+  io::validate(c);
+  std::ostringstream terminal;
+  Log log(terminal);
+  Simulation sim(c, dir.path(), log);
+  ASSERT_TRUE(sim.run());
+  const fluid::FluidSolver& f = *sim.fluid();
+  EXPECT_NEAR(f.flow_rate(0, 0), 0.01 * 0.01 * 0.01, 1e-16);
+  const grid::Layout& L = f.grid().layout();
+  // Across y at z = 0: the weights 6 s (1 - s) at s = (j + 1/2)/10, over their mean.
+  double mean = 0.0;
+  for (int j = 0; j < 10; ++j) {
+    const double s = (j + 0.5) / 10.0;
+    mean += 6.0 * s * (1.0 - s) / 10.0;
+  }
+  for (int j = 0; j < 10; ++j) {
+    const double s = (j + 0.5) / 10.0;
+    const double expect = 0.01 * 6.0 * s * (1.0 - s) / mean;
+    EXPECT_NEAR(f.u(0)[L.index(0, j, 0)], expect, 1e-14) << j;
+    EXPECT_EQ(f.u(0)[L.index(0, j, 7)], f.u(0)[L.index(0, j, 0)]) << j;  // uniform along z
+  }
+}
+
+}  // namespace
+}  // namespace ibdem::app
