@@ -12,7 +12,9 @@ the reported C_D is the time average, each sample weighted by its step, over the
 minimum, maximum and standard deviation there. Re = rho U d / mu; the domain in diameters and
 the sphere's offset from the cell vertex (in h) are read back from the box and the position.
 
-Usage: post.py RUN --avg 3 [--group main] [--noise 0]
+Usage: post.py RUN --avg 3 [--group main]
+(noise: the case's initial.fluid_velocity_noise, a fraction of |initial.fluid_velocity| = U
+here, the driver's --noise)
 """
 import argparse
 import math
@@ -35,8 +37,9 @@ def main():
     ap.add_argument("run")
     ap.add_argument("--avg", type=float, required=True, help="averaging window, d/U")
     ap.add_argument("--group")
-    ap.add_argument("--noise", type=float, default=0.0,
-                    help="the initial noise the run had (recorded only)")
+    ap.add_argument("--noise", type=float, default=None,
+                    help="the initial noise, recorded only (default: the case's "
+                         "initial.fluid_velocity_noise)")
     a = ap.parse_args()
 
     case = read_case(a.run)
@@ -58,6 +61,8 @@ def main():
     down = (hi[0] - lo[0]) / d - up
     width = (hi[1] - lo[1]) / d
     t_ref = d / U
+    noise = a.noise if a.noise is not None else float(
+        case["initial"].get("fluid_velocity_noise", 0.0))
     f_ref = 0.5 * rho * U * U * math.pi * d * d / 4.0
 
     tr = read_traces(os.path.join(a.run, "traces.csv"))[0]
@@ -87,7 +92,7 @@ def main():
            ("down", float("%.9g" % down)), ("nx", n[0]), ("ny", n[1]), ("nz", n[2]),
            ("offset_x", float("%.9g" % offset[0])), ("offset_y", float("%.9g" % offset[1])),
            ("offset_z", float("%.9g" % offset[2])), ("model", model),
-           ("forcing_time", float(case["coupling"]["forcing_time"])), ("noise", a.noise),
+           ("forcing_time", float(case["coupling"]["forcing_time"])), ("noise", noise),
            ("cfl", float(case["fluid"]["cfl"])),
            ("diffusion", float(case["fluid"].get("diffusion_number", 0.08))),
            ("steps", steps), ("t_U_d", t[-1] / t_ref), ("stop", stop), ("avg", avg),

@@ -10,8 +10,7 @@
 #   SKIP_RUNS=1 validation/drag_sphere/run_all.sh             # only summarize the run folders
 # Environment: IBDEM (the program, default build/src/app/ibdem), RUNS (run folders, default
 # build/drag_runs), ONLY (extended regex on the runs.txt lines, default all), DOCS (default
-# docs/validation). The runs of runs.txt marked #noise need a key the case language lacks (an
-# initial velocity noise) and are skipped.
+# docs/validation).
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/../.." && pwd)"
 IBDEM="${IBDEM:-$ROOT/build/src/app/ibdem}"
@@ -25,10 +24,6 @@ if [[ "${SKIP_RUNS:-0}" != 1 ]]; then
   mkdir -p "$RUNS"
   grep -E -- "$ONLY" "$ROOT/validation/drag_sphere/runs.txt" | grep -v '^# ' |
     while read -r group name avg sets; do
-      if [[ $group == "#noise" ]]; then
-        echo "== skip $name: needs an initial velocity noise (no case key; runs.txt)"
-        continue
-      fi
       OUT="$RUNS/$name"
       if [[ -f "$OUT/summary.txt" ]]; then continue; fi
       args=()

@@ -6,7 +6,10 @@
 # 40 d/U and average the last 10 d/U, about two shedding periods); the main domain of
 # run_all.sh (W = 8 d periodic, 4 d + 8 d): cases/validation/drag_sphere/sphere.toml with the
 # --set of runs.txt's rules (its header): fluid.viscosity = rho U d / Re, the outer step
-# min(2 h/U, 0.0799 h^2/nu) and the keys that are whole numbers of it, the steady stop on
+# min(2 h/U, 0.08 h^2/nu) and the keys that are whole numbers of it (where the viscous bound
+# sets the driver's step, that step exactly, one sub-step each; elsewhere about 6 equal
+# sub-steps, each at or below the stable step, fill 2 h/U: no driver step record exists for
+# these runs, and the product's forcing hardly depends on the step), the steady stop on
 # grain0.fluid_fx (window 3 d/U, tolerance 5e-4, from 10 d/U; none for Re >= 500). post.py
 # writes each run's summary.txt; convergence.py writes docs/validation/drag_convergence.{md,csv}:
 # C_D, its error against Brown & Lawler, the same after run_all.sh's domain factors
@@ -32,7 +35,7 @@ re_, cpd, t_end, steady = float(sys.argv[1]), float(sys.argv[2]), float(sys.argv
 D, U, RHO = 6e-3, 0.1, 1000.0
 T, h = D / U, D / cpd
 mu = RHO * U * D / re_
-F = min(2.0 * h / U, 0.0799 * h * h / (mu / RHO))
+F = min(2.0 * h / U, 0.08 * h * h / (mu / RHO))
 n = math.ceil(t_end * T / F - 1e-9)
 s = [("grid.cells_per_diameter", cpd), ("fluid.viscosity", mu), ("coupling.forcing_time", 0.001),
      ("time.end", n * F), ("time.fluid_step", F), ("time.dem_substeps", math.ceil(F / 5e-5 - 1e-9)),
