@@ -44,6 +44,15 @@ io::Case box_case() {
   return c;
 }
 
+// A validated case's Simulation in `out`, its log kept in memory.
+struct CaseRun {
+  CaseRun(const io::Case& c, const std::filesystem::path& out)
+      : log(terminal), sim((io::validate(c), c), out, log) {}
+  std::ostringstream terminal;
+  Log log;
+  Simulation sim;
+};
+
 std::string expect_input_error(const std::function<void()>& f) {
   try {
     f();
@@ -208,11 +217,9 @@ TEST(CaseLanguageRun, FixedStaysPrescribedMovesAtItsVelocity) {
   c.initial.grains = {
       {{0.005, 0.01, 0.01}, {}, {}, 0.0, dem::Motion::fixed},
       {{0.015, 0.01, 0.01}, {0.1, 0.0, 0.0}, {0, 0, 5.0}, 0.0, dem::Motion::prescribed}};
-  io::validate(c);
-  std::ostringstream terminal;
-  Log log(terminal);
-  Simulation sim(c, dir.path(), log);
-  ASSERT_TRUE(sim.run());
+  CaseRun run(c, dir.path());
+  ASSERT_TRUE(run.sim.run());
+  const Simulation& sim = run.sim;
   const dem::Particles& p = sim.dem().particles();
   ASSERT_EQ(p.size(), 2u);
   const std::ptrdiff_t i0 = sim.dem().index_of(0), i1 = sim.dem().index_of(1);
@@ -238,11 +245,9 @@ TEST(CaseLanguageRun, KineticEnergyStopEndsTheRunAtAnOutputInstant) {
   c.initial.grains = {{{0.015, 0.01, 0.004}, {}, {}, 0.0, dem::Motion::free}};
   c.stop.kinetic_energy_below = 1e-12;
   c.stop.after = 0.005;
-  io::validate(c);
-  std::ostringstream terminal;
-  Log log(terminal);
-  Simulation sim(c, dir.path(), log);
-  ASSERT_TRUE(sim.run());
+  CaseRun run(c, dir.path());
+  ASSERT_TRUE(run.sim.run());
+  const Simulation& sim = run.sim;
   EXPECT_LT(sim.time(), 1.0);
   EXPECT_GE(sim.time(), 0.005);
   EXPECT_NE(sim.stop_reason().find("kinetic energy"), std::string::npos);
@@ -272,11 +277,9 @@ TEST(CaseLanguageRun, ParabolicInflowOnABoxFaceKeepsTheFluxAndItsShape) {
   c.inlet.velocity = 0.01;
   c.inlet.profile = io::InletConfig::Profile::parabolic;
   c.time.end = 0.002;
-  io::validate(c);
-  std::ostringstream terminal;
-  Log log(terminal);
-  Simulation sim(c, dir.path(), log);
-  ASSERT_TRUE(sim.run());
+  CaseRun run(c, dir.path());
+  ASSERT_TRUE(run.sim.run());
+  const Simulation& sim = run.sim;
   const fluid::FluidSolver& f = *sim.fluid();
   EXPECT_NEAR(f.flow_rate(0, 0), 0.01 * 0.01 * 0.01, 1e-16);
   const grid::Layout& L = f.grid().layout();
