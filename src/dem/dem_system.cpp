@@ -362,10 +362,11 @@ __attribute__((always_inline)) inline void DemSystem::pair_force(const ForceArra
   if (a.rmu > 0.0) {  // rolling resistance, lever R*; off: the operations above alone
     const Vec3 wr = a.w[i] - a.w[j];
     const Vec3 mr =
-        a.proll ? epsd2_rolling_torque(a.rmu, hertz_tangential_stiffness(a.pc.g_star, r_star, delta),
-                                       cf.fn, r_star, nrm, wr, a.dt, a.proll[q])
-                : cdt_rolling_torque(a.rmu, hertz_elastic_force(a.pc.e_star, r_star, delta),
-                                     r_star, nrm, wr);
+        a.proll
+            ? epsd2_rolling_torque(a.rmu, hertz_tangential_stiffness(a.pc.g_star, r_star, delta),
+                                   cf.fn, r_star, nrm, wr, a.dt, a.proll[q])
+            : cdt_rolling_torque(a.rmu, hertz_elastic_force(a.pc.e_star, r_star, delta), r_star,
+                                 nrm, wr);
     t += mr;
     a.torque[j] -= mr;
   }

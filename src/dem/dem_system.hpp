@@ -134,7 +134,7 @@ struct DemState {
   // Non-zero rolling-spring torques of the pairs (rolling model epsd2; xi holds the torque, N m,
   // the one subtracted from id_a). Empty in checkpoints written before it existed.
   std::vector<PairHistory> roll_pairs;
-  bool neighbours_valid = false;   // true: the list is rebuilt from particles.x_ref at restore
+  bool neighbours_valid = false;  // true: the list is rebuilt from particles.x_ref at restore
 };
 
 class DemSystem {
@@ -240,9 +240,9 @@ class DemSystem {
   // Neighbour list and the per-pair data laid alongside it (see dem_system.cpp).
   std::unique_ptr<NeighborList> list_;
   bool list_valid_ = false;
-  std::vector<Vec3> pair_xi_;  // tangential spring (history) of each listed pair
-  bool epsd2_ = false;         // rolling model epsd2 on: the rolling springs below are kept
-  std::vector<Vec3> pair_roll_;            // rolling-spring torque of each listed pair (epsd2)
+  std::vector<Vec3> pair_xi_;    // tangential spring (history) of each listed pair
+  bool epsd2_ = false;           // rolling model epsd2 on: the rolling springs below are kept
+  std::vector<Vec3> pair_roll_;  // rolling-spring torque of each listed pair (epsd2)
   std::vector<PairHistory> pending_roll_;  // rolling springs keyed by id while the list is invalid
   struct PairRecord {
     Vec3 ft;          // tangential force on i of the last evaluation

@@ -18,15 +18,16 @@ namespace ibdem::dem::test {
 /// +-0.1 mm, as the LIGGGHTS peer bed), periodic in x and y, floor z = 0, with per-grain radii
 /// varied by +-`radius_spread` (fraction) and random initial velocities of up to `speed`.
 /// periodic_y = false: periodic in x only (for long beds, whose cell numbering then has the
-/// periodic axis slowest and "far" pairs across x = 0).
+/// periodic axis slowest and "far" pairs across x = 0). `contact`: the contact options.
 inline std::unique_ptr<DemSystem> lattice_bed(int nx, int ny, int nz, std::uint64_t seed,
                                               double radius_spread = 0.0, double speed = 0.0,
-                                              bool periodic_y = true) {
+                                              bool periodic_y = true,
+                                              const ContactConfig& contact = {}) {
   const double a = 0.0063, jit = 0.1e-3;
   PeriodicBox box{{0, 0, 0}, {nx * a, ny * a, nz * a + 0.02}, {true, periodic_y, false}};
   std::vector<geometry::Plane> planes{{{0, 0, 0}, {0, 0, 1}}};
-  auto dem = std::make_unique<DemSystem>(ParticleConfig{}, Material{}, ContactConfig{},
-                                         EngineConfig{}, std::nullopt, planes, box);
+  auto dem = std::make_unique<DemSystem>(ParticleConfig{}, Material{}, contact, EngineConfig{},
+                                         std::nullopt, planes, box);
   Rng rng(seed);
   for (int k = 0; k < nz; ++k) {
     for (int j = 0; j < ny; ++j) {
