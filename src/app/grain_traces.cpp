@@ -58,7 +58,8 @@ void GrainTraces::open(bool restarting, double t) {
 void GrainTraces::sample(const dem::DemSystem& dem, bool force) {
   if (!csv_ || (!force && dem.step_count() % every_ != 0)) return;
   const dem::Particles& p = dem.particles();
-  std::vector<io::CsvSeries::Value> row(23);
+  std::vector<io::CsvSeries::Value>& row = row_;
+  row.resize(2 + kColumns.size());
   for (std::uint64_t id : ids_) {
     const std::ptrdiff_t i = dem.index_of(id);
     if (i < 0) continue;
@@ -69,6 +70,8 @@ void GrainTraces::sample(const dem::DemSystem& dem, bool force) {
     csv_->append(row);
   }
 }
+
+const std::vector<std::string>& GrainTraces::columns() { return kColumns; }
 
 std::optional<double> GrainTraces::value(const dem::DemSystem& dem, std::uint64_t id,
                                          const std::string& column) {

@@ -30,6 +30,8 @@ class GrainTraces {
 
   /// The value of a trace column ("x", "vx", "fluid_fx", ...) of the grain with id `id` now, or
   /// nullopt if the grain is absent or the column unknown.
+  /// The per-grain columns of traces.csv (after time and id): x, y, z, vx, ..., fluid_tz.
+  static const std::vector<std::string>& columns();
   static std::optional<double> value(const dem::DemSystem& dem, std::uint64_t id,
                                      const std::string& column);
 
@@ -39,6 +41,7 @@ class GrainTraces {
   double half_step_ = 0.0;   // s: half a DEM step, the tolerance of the restart cut
   std::filesystem::path out_;
   std::optional<io::CsvSeries> csv_;
+  std::vector<io::CsvSeries::Value> row_;  // scratch: one row, reused every sample
 };
 
 }  // namespace ibdem::app

@@ -55,12 +55,8 @@ void StopConditions::check_column(const std::string& column,
   std::uint64_t id = 0;
   std::string col;
   if (parse_grain_column(column, id, col)) {
-    static const char* known[] = {
-        "x",  "y",        "z",        "vx",       "vy",       "vz",       "wx",
-        "wy", "wz",       "fx",       "fy",       "fz",       "tx",       "ty",
-        "tz", "fluid_fx", "fluid_fy", "fluid_fz", "fluid_tx", "fluid_ty", "fluid_tz"};
-    for (const char* k : known)
-      if (col == k) return;
+    const auto& known = GrainTraces::columns();
+    if (std::find(known.begin(), known.end(), col) != known.end()) return;
   }
   std::string list;
   for (const auto& h : series_header) list += (list.empty() ? "" : ", ") + h;
